@@ -1,0 +1,95 @@
+// Policy-synthesis benchmark (issue "Package foundation"): MDP on a 64x64 grid with tf = 100, and
+// PBVI on 7x5 grids with 3 and 4 uncertain cells and tf = 20, with the gap to the exact value where
+// the exact belief-tree solver finishes. Usage: bench_policy [repetitions]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <vector>
+
+#include "../test/core/model/exact_belief_tree.hpp"
+#include "../test/core/model/model_fixtures.hpp"
+#include "dtpp/core/synthesis.hpp"
+
+using namespace dtpp;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+template <typename F>
+double timeMs(F&& f) {
+  const auto t0 = Clock::now();
+  f();
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+GridWorld randomGrid(int w, int h, double obstacle_density, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<std::string> rows(h, std::string(w, '.'));
+  for (auto& r : rows)
+    for (char& c : r)
+      if (std::uniform_real_distribution<double>(0, 1)(rng) < obstacle_density) c = '#';
+  rows[0][w - 1] = '.';
+  rows[h - 1][0] = '.';
+  return test::gridFromRows(rows);
+}
+
+void benchMdp(int reps) {
+  const GridWorld w = randomGrid(64, 64, 0.2, 1);
+  const Momdp m = buildGridMomdp(w, GridModelParams{});
+  const StateId goal = w.stateOf({63, 63});
+  std::vector<double> times;
+  double reach = 0;
+  for (int i = 0; i < reps; ++i)
+    times.push_back(timeMs([&] {
+      auto p = synthesizeMdpPolicy(m, {goal}, 100);
+      reach = p->evaluate(100, w.stateOf({0, 0}), Belief::Ones(1)).reach_probability;
+    }));
+  std::printf("MDP 64x64 (%d states), tf=100: median %.2f ms (min %.2f), V_G(start)=%.4f\n",
+              m.numStates(), median(times), *std::min_element(times.begin(), times.end()), reach);
+}
+
+void benchMomdp(const std::vector<std::string>& rows, Cell start, Cell goal_cell, int reps,
+                int points, bool exact) {
+  const GridWorld w = test::gridFromRows(rows);
+  const Momdp m = buildGridMomdp(w, GridModelParams{});
+  const StateId s0 = w.stateOf(start), goal = w.stateOf(goal_cell);
+  const Belief prior = productBelief(std::vector<double>(w.numUncertain(), 0.5));
+  SynthesisOptions opt;
+  opt.max_belief_points = points;
+  std::vector<double> times;
+  PolicyValue v;
+  for (int i = 0; i < reps; ++i)
+    times.push_back(timeMs([&] {
+      auto p = synthesizeMomdpPolicy(m, {goal}, 20, prior, {s0}, opt);
+      v = p->evaluate(20, s0, prior);
+    }));
+  std::printf("MOMDP 7x5, N_u=%d, tf=20, %d belief points: median %.1f ms; V_G=%.6f V_J=%.6f\n",
+              w.numUncertain(), points, median(times), v.reach_probability, v.value_cost);
+  if (!exact) return;
+  test::ExactBeliefTree tree(m, goalMask(m, {goal}));
+  const std::vector<double> b(prior.data(), prior.data() + prior.size());
+  std::pair<double, double> ex;
+  const double ms = timeMs([&] { ex = tree.value(20, s0, b); });
+  std::printf("  exact belief tree: V_G=%.6f V_J=%.6f (%.0f ms, %zu nodes); gap V_G %.2e, V_J %.2e\n",
+              ex.first, ex.second, ms, tree.memoSize(), ex.first - v.reach_probability,
+              ex.second - v.value_cost);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int reps = argc > 1 ? std::atoi(argv[1]) : 5;
+  benchMdp(reps * 4);
+  const std::vector<std::string> three = {".......", ".#u#...", "...#u#.", ".#u#...", "......."};
+  const std::vector<std::string> four = {".......", ".#u#.u.", "...#...", ".#u#.u.", "......."};
+  for (int pts : {32, 64, 128}) benchMomdp(three, {0, 0}, {6, 4}, reps, pts, pts == 64);
+  for (int pts : {32, 64}) benchMomdp(four, {0, 0}, {6, 4}, reps, pts, pts == 64);
+  return 0;
+}

@@ -1,0 +1,44 @@
+#pragma once
+// Quantitative policy synthesis (paper eq. for pi*, Appendix A): the policy that maximizes the
+// probability of reaching the goal set G by tf and, among those, maximizes V_J (minimizes the
+// expected cost). MDPs (|E| = 1) are solved exactly by backward DP over (t, s); MOMDPs by
+// point-based value iteration with pairs of alpha vectors (alpha_G, alpha_J).
+
+#include <vector>
+
+#include "dtpp/core/belief.hpp"
+#include "dtpp/core/momdp.hpp"
+#include "dtpp/core/task_policy.hpp"
+
+namespace dtpp {
+
+struct SynthesisOptions {
+  /// Two reach probabilities closer than this count as equal when choosing among actions: the
+  /// policy maximizes V_G up to this absolute tolerance, then maximizes V_J.
+  double reach_tolerance = 1e-9;
+  /// PBVI: most belief points backed up per (t, s), simplex corners included.
+  int max_belief_points = 64;
+  /// PBVI: beliefs closer than this in max-norm are merged when collecting belief points.
+  double belief_merge_distance = 1e-6;
+};
+
+/// Goal set G as a membership vector over S.
+std::vector<bool> goalMask(const Momdp& m, const std::vector<StateId>& goal);
+
+/// Exact backward DP for an MDP (requires m.isMdp()). Cost O(horizon * sum of transitions).
+TaskPolicyPtr synthesizeMdpPolicy(const Momdp& m, const std::vector<StateId>& goal, int horizon,
+                                  const SynthesisOptions& options = {});
+
+/// Point-based value iteration for a MOMDP. Belief points: the simplex corners, `initial`, and
+/// the beliefs reachable from (s, initial) for s in `start_states` (all states when empty),
+/// breadth first, until options.max_belief_points are collected.
+TaskPolicyPtr synthesizeMomdpPolicy(const Momdp& m, const std::vector<StateId>& goal, int horizon,
+                                    const Belief& initial, const std::vector<StateId>& start_states,
+                                    const SynthesisOptions& options = {});
+
+/// Dispatches on m.isMdp(): exact DP for MDPs, PBVI otherwise.
+TaskPolicyPtr synthesizePolicy(const Momdp& m, const std::vector<StateId>& goal, int horizon,
+                               const Belief& initial, const std::vector<StateId>& start_states,
+                               const SynthesisOptions& options = {});
+
+}  // namespace dtpp

@@ -1,0 +1,26 @@
+#pragma once
+// A multi-robot task (G, J, t0, tf, R) in the homogeneous form of the paper (Section II
+// "Multi-robot tasks"): the reward depends only on how many candidates reach G in [t0, tf].
+
+#include <vector>
+
+#include "dtpp/core/grid_world.hpp"
+#include "dtpp/core/types.hpp"
+
+namespace dtpp {
+
+struct Task {
+  TaskId id = 0;
+  std::vector<Cell> goal;       ///< Goal set G.
+  Time t0 = 0;                  ///< First step at which the task exists.
+  Time tf = 0;                  ///< Deadline: the reward is collected at tf.
+  std::vector<double> reward;   ///< [r_0, r_1, ...]: reward for 0, 1, ... arrivals.
+  std::vector<AgentId> candidates;  ///< Candidate set J; empty means every agent.
+
+  /// Horizon of the task's policy: tf - t0 actions.
+  int horizon() const { return tf - t0; }
+  bool activeAt(Time t) const { return t >= t0 && t <= tf; }
+  bool isCandidate(AgentId a) const;
+};
+
+}  // namespace dtpp

@@ -1,0 +1,23 @@
+#pragma once
+// Glue between scenarios and the solvers: goal states of a task, the prior belief, and the
+// synthesized policy of a task from its candidates' start cells.
+
+#include <vector>
+
+#include "dtpp/core/scenario.hpp"
+#include "dtpp/core/synthesis.hpp"
+
+namespace dtpp {
+
+/// States of the task's goal cells.
+std::vector<StateId> goalStates(const GridWorld& world, const Task& task);
+/// Product prior over the scenario's uncertain cells.
+Belief priorBelief(const GridWorld& world);
+/// SynthesisOptions from the scenario's planner section.
+SynthesisOptions synthesisOptions(const PlannerParams& planner);
+/// Policy of `task` over horizon tf - t0, with PBVI belief points reachable from `starts`.
+TaskPolicyPtr synthesizeTaskPolicy(const Momdp& m, const GridWorld& world, const Task& task,
+                                   const Belief& initial, const std::vector<StateId>& starts,
+                                   const SynthesisOptions& options);
+
+}  // namespace dtpp

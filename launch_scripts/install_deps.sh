@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Installs (idempotently) every Debian 12 package dtpp needs: ROS Noetic from Debian's own packages,
+# LCM, ODE, OSMesa, Eigen and the libraries listed below. Only missing packages are installed.
+# Ubuntu 20.04 with ros-noetic-* packages: see README.md ("Installing on Ubuntu 20.04").
+set -euo pipefail
+
+packages=(
+  # build tools
+  build-essential cmake pkg-config clang-format
+  # ROS Noetic (Debian packages)
+  ros-core-dev catkin python3-catkin-pkg libroscpp-dev python3-rospy librostest-dev python3-rostest
+  libtf2-dev libtf2-ros-dev ros-message-generation python3-genpy
+  libstd-msgs-dev libgeometry-msgs-dev libnav-msgs-dev libvisualization-msgs-dev
+  ros-nav-msgs ros-visualization-msgs
+  # messaging, physics, rendering
+  liblcm-dev liblcm-bin libglib2.0-dev libode-dev libosmesa6-dev libfreetype-dev fonts-dejavu-core
+  libpng-dev
+  # numerics, parsing
+  libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libnlopt-cxx-dev
+  # tests, plots, private network namespaces
+  libgtest-dev googletest python3-matplotlib python3-numpy python3-yaml iproute2 util-linux
+)
+extra=()
+if [ -f "$(dirname "$0")/extra_packages.txt" ]; then
+  mapfile -t extra < <(grep -v '^\s*#' "$(dirname "$0")/extra_packages.txt" | grep -v '^\s*$')
+fi
+
+missing=()
+for p in "${packages[@]}" "${extra[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install_deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+echo "install_deps: installing ${missing[*]}"
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO=sudo
+$SUDO apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

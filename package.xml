@@ -1,0 +1,43 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>dtpp</name>
+  <version>0.1.0</version>
+  <description>
+    Decentralized task and path planning (DTPP) for robot teams on uncertain grid worlds:
+    MOMDP policy synthesis, max-sum task allocation over LCM, forward-DP local conflict
+    resolution, an ODE physics simulator for Segways and turtlebots, and an OSMesa renderer.
+  </description>
+  <maintainer email="dtpp@example.org">dtpp developers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+
+  <build_depend>message_generation</build_depend>
+  <build_depend>pkg-config</build_depend>
+  <build_export_depend>message_runtime</build_export_depend>
+  <exec_depend>message_runtime</exec_depend>
+
+  <depend>roscpp</depend>
+  <depend>rospy</depend>
+  <depend>std_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>visualization_msgs</depend>
+  <depend>tf2</depend>
+  <depend>tf2_ros</depend>
+  <depend>eigen</depend>
+  <depend>yaml-cpp</depend>
+  <depend>nlohmann-json-dev</depend>
+  <depend>libode-dev</depend>
+  <depend>lcm</depend>
+  <depend>libosmesa6-dev</depend>
+  <depend>libfreetype6-dev</depend>
+  <depend>libpng-dev</depend>
+  <depend>nlopt</depend>
+
+  <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
+
+  <test_depend>gtest</test_depend>
+  <test_depend>rostest</test_depend>
+</package>

@@ -1,0 +1,110 @@
+// Exact backward DP for the quantitative problem on an MDP (paper eq. for pi*, Appendix A
+// recursion with |E| = 1): V_G(h, s) = 1 in G, else max_a E[V_G(h-1, s')]; V_J maximized among
+// the V_G-maximizing actions.
+
+#include <stdexcept>
+
+#include "dtpp/core/error.hpp"
+#include "dtpp/core/synthesis.hpp"
+#include "lexicographic.hpp"
+
+namespace dtpp {
+namespace {
+
+class MdpPolicy : public TaskPolicy {
+ public:
+  MdpPolicy(int horizon, int num_states, std::vector<bool> goal)
+      : horizon_(horizon), num_states_(num_states), goal_(std::move(goal)) {
+    const size_t n = static_cast<size_t>(horizon + 1) * num_states;
+    reach_.assign(n, 0.0);
+    value_.assign(n, 0.0);
+    action_.assign(n, 0);
+  }
+  int horizon() const override { return horizon_; }
+  bool isGoal(StateId s) const override { return goal_[s]; }
+  PolicyValue evaluate(int steps_to_go, StateId s, const Belief&) const override {
+    if (steps_to_go < 0 || steps_to_go > horizon_ || s < 0 || s >= num_states_)
+      throw std::out_of_range("MdpPolicy::evaluate: steps_to_go or state out of range");
+    const size_t i = at(steps_to_go, s);
+    return {reach_[i], value_[i], action_[i]};
+  }
+  size_t at(int h, StateId s) const { return static_cast<size_t>(h) * num_states_ + s; }
+
+  int horizon_, num_states_;
+  std::vector<bool> goal_;
+  std::vector<double> reach_, value_;
+  std::vector<ActionId> action_;
+};
+
+// Flattened transitions for the inner loop: row (s, a) -> [begin, end) of (next, prob).
+struct Csr {
+  std::vector<int> begin;
+  std::vector<int> next;
+  std::vector<double> prob;
+  std::vector<double> cost;
+};
+
+Csr flatten(const Momdp& m) {
+  Csr c;
+  const int na = m.numActions();
+  c.begin.reserve(static_cast<size_t>(m.numStates()) * na + 1);
+  for (StateId s = 0; s < m.numStates(); ++s)
+    for (ActionId a = 0; a < na; ++a) {
+      c.begin.push_back(static_cast<int>(c.next.size()));
+      for (const Outcome& o : m.stateTransition(s, a, 0)) {
+        c.next.push_back(o.index);
+        c.prob.push_back(o.probability);
+      }
+      c.cost.push_back(m.expectedCost(s, a, 0));
+    }
+  c.begin.push_back(static_cast<int>(c.next.size()));
+  return c;
+}
+
+}  // namespace
+
+TaskPolicyPtr synthesizeMdpPolicy(const Momdp& m, const std::vector<StateId>& goal, int horizon,
+                                  const SynthesisOptions& options) {
+  if (!m.isMdp()) throw ModelError("synthesizeMdpPolicy: model has |E| > 1");
+  if (horizon < 0) throw ModelError("synthesizeMdpPolicy: negative horizon");
+  auto policy = std::make_shared<MdpPolicy>(horizon, m.numStates(), goalMask(m, goal));
+  const Csr csr = flatten(m);
+  const int ns = m.numStates(), na = m.numActions();
+  const ActionId idle = m.idleAction();
+  std::vector<double> q_reach(na), q_value(na);
+  for (StateId s = 0; s < ns; ++s) {
+    policy->reach_[policy->at(0, s)] = policy->goal_[s] ? 1.0 : 0.0;
+    policy->action_[policy->at(0, s)] = idle;
+  }
+  for (int h = 1; h <= horizon; ++h) {
+    const double* prev_reach = &policy->reach_[policy->at(h - 1, 0)];
+    const double* prev_value = &policy->value_[policy->at(h - 1, 0)];
+    for (StateId s = 0; s < ns; ++s) {
+      const size_t i = policy->at(h, s);
+      if (policy->goal_[s]) {
+        policy->reach_[i] = 1.0;
+        policy->action_[i] = idle;
+        continue;
+      }
+      for (ActionId a = 0; a < na; ++a) {
+        const int row = s * na + a;
+        double r = 0.0, v = -csr.cost[row];
+        for (int k = csr.begin[row]; k < csr.begin[row + 1]; ++k) {
+          r += csr.prob[k] * prev_reach[csr.next[k]];
+          v += csr.prob[k] * prev_value[csr.next[k]];
+        }
+        q_reach[a] = r;
+        q_value[a] = v;
+      }
+      const int best = detail::lexicographicArgmax(
+          na, options.reach_tolerance, [&](int a) { return q_reach[a]; },
+          [&](int a) { return q_value[a]; });
+      policy->reach_[i] = q_reach[best];
+      policy->value_[i] = q_value[best];
+      policy->action_[i] = best;
+    }
+  }
+  return policy;
+}
+
+}  // namespace dtpp

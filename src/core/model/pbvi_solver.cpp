@@ -1,0 +1,239 @@
+// Point-based value iteration for the quantitative problem on a MOMDP (paper Appendix A, after
+// Pineau et al. 2003 and Isom et al. 2008). Per (h, s) the value is represented by pairs of alpha
+// vectors (alpha_G, alpha_J) over E with an action; a belief b takes the pair that maximizes
+// alpha_G . b (within the tolerance), then alpha_J . b. Each backup is exact at every belief point.
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <stdexcept>
+
+#include "belief_points.hpp"
+#include "dtpp/core/error.hpp"
+#include "dtpp/core/synthesis.hpp"
+#include "lexicographic.hpp"
+
+namespace dtpp {
+namespace {
+
+// The alpha-vector pairs of one (h, s): column k of reach/value is pair k, taking action[k].
+struct AlphaSet {
+  Eigen::MatrixXd reach;  // E x K
+  Eigen::MatrixXd value;  // E x K
+  std::vector<ActionId> action;
+  int size() const { return static_cast<int>(action.size()); }
+};
+
+// Best pair for belief (or unnormalized weight vector) w; tol is scaled by the weight's mass.
+int selectPair(const AlphaSet& set, const Eigen::VectorXd& reach_scores,
+               const Eigen::VectorXd& value_scores, double tol) {
+  return detail::lexicographicArgmax(
+      set.size(), tol, [&](int k) { return reach_scores[k]; },
+      [&](int k) { return value_scores[k]; });
+}
+
+class AlphaVectorPolicy : public TaskPolicy {
+ public:
+  AlphaVectorPolicy(int horizon, int num_states, std::vector<bool> goal, double tol)
+      : horizon_(horizon),
+        num_states_(num_states),
+        goal_(std::move(goal)),
+        tol_(tol),
+        sets_(static_cast<size_t>(horizon + 1) * num_states) {}
+  int horizon() const override { return horizon_; }
+  bool isGoal(StateId s) const override { return goal_[s]; }
+  PolicyValue evaluate(int steps_to_go, StateId s, const Belief& b) const override {
+    if (steps_to_go < 0 || steps_to_go > horizon_ || s < 0 || s >= num_states_)
+      throw std::out_of_range("AlphaVectorPolicy::evaluate: steps_to_go or state out of range");
+    const AlphaSet& set = at(steps_to_go, s);
+    if (b.size() != set.reach.rows())
+      throw std::out_of_range("AlphaVectorPolicy::evaluate: belief has the wrong size");
+    const Eigen::VectorXd r = set.reach.transpose() * b;
+    const Eigen::VectorXd v = set.value.transpose() * b;
+    const int k = selectPair(set, r, v, tol_);
+    return {std::clamp(r[k], 0.0, 1.0), std::min(v[k], 0.0), set.action[k]};
+  }
+  AlphaSet& at(int h, StateId s) { return sets_[static_cast<size_t>(h) * num_states_ + s]; }
+  const AlphaSet& at(int h, StateId s) const {
+    return sets_[static_cast<size_t>(h) * num_states_ + s];
+  }
+
+ private:
+  int horizon_, num_states_;
+  std::vector<bool> goal_;
+  double tol_;
+  std::vector<AlphaSet> sets_;
+};
+
+AlphaSet constantSet(int ne, double reach, ActionId a) {
+  AlphaSet set;
+  set.reach = Eigen::MatrixXd::Constant(ne, 1, reach);
+  set.value = Eigen::MatrixXd::Zero(ne, 1);
+  set.action = {a};
+  return set;
+}
+
+// Model pieces reused across all backups of one solve.
+struct ModelCache {
+  std::vector<Eigen::MatrixXd> env;  // T_e(s, e, a, e') per (s, a) (or per s)
+  std::vector<Eigen::MatrixXd> obs;  // O(s', e', a, o) as E x O per (s', a) (or per s')
+  std::vector<Eigen::VectorXd> cost;  // E[J | s, a, e] per (s, a)
+  std::vector<std::vector<std::pair<StateId, Eigen::VectorXd>>> next;  // (s', T_s(s,a,.,s'))
+};
+
+ModelCache buildCache(const Momdp& m) {
+  const int ns = m.numStates(), na = m.numActions(), ne = m.numEnvs(), no = m.numObservations();
+  ModelCache c;
+  c.env.resize(static_cast<size_t>(ns) * na);
+  c.obs.resize(static_cast<size_t>(ns) * na);
+  c.cost.resize(static_cast<size_t>(ns) * na);
+  c.next.resize(static_cast<size_t>(ns) * na);
+  for (StateId s = 0; s < ns; ++s)
+    for (ActionId a = 0; a < na; ++a) {
+      const size_t i = static_cast<size_t>(s) * na + a;
+      const bool share_env = !m.envTransitionDependsOnAction() && a > 0;
+      const bool share_obs = !m.observationDependsOnAction() && a > 0;
+      if (share_env) {
+        c.env[i] = c.env[i - a];
+      } else {
+        c.env[i] = Eigen::MatrixXd::Zero(ne, ne);
+        for (EnvId e = 0; e < ne; ++e)
+          for (const Outcome& o : m.envTransition(s, e, a)) c.env[i](e, o.index) += o.probability;
+      }
+      if (share_obs) {
+        c.obs[i] = c.obs[i - a];
+      } else {
+        c.obs[i] = Eigen::MatrixXd::Zero(ne, no);
+        for (EnvId e = 0; e < ne; ++e)
+          for (const Outcome& o : m.observation(s, e, a)) c.obs[i](e, o.index) += o.probability;
+      }
+      c.cost[i].resize(ne);
+      std::vector<std::pair<StateId, Eigen::VectorXd>> next;
+      for (EnvId e = 0; e < ne; ++e) {
+        c.cost[i][e] = m.expectedCost(s, a, e);
+        for (const Outcome& o : m.stateTransition(s, a, e)) {
+          auto it = std::find_if(next.begin(), next.end(),
+                                 [&](const auto& p) { return p.first == o.index; });
+          if (it == next.end()) {
+            next.push_back({o.index, Eigen::VectorXd::Zero(ne)});
+            it = next.end() - 1;
+          }
+          it->second[e] += o.probability;
+        }
+      }
+      std::sort(next.begin(), next.end(),
+                [](const auto& x, const auto& y) { return x.first < y.first; });
+      c.next[i] = std::move(next);
+    }
+  return c;
+}
+
+class Backup {
+ public:
+  Backup(const Momdp& m, const ModelCache& cache, const Eigen::MatrixXd& points, double tol)
+      : m_(m), cache_(cache), points_(points), tol_(tol) {}
+
+  // Backs up state s at steps-to-go h from the sets at h - 1.
+  AlphaSet run(const AlphaVectorPolicy& policy, int h, StateId s) const {
+    const int na = m_.numActions(), nb = static_cast<int>(points_.rows()), ne = m_.numEnvs();
+    std::vector<Eigen::MatrixXd> reach(na, Eigen::MatrixXd::Zero(ne, nb));
+    std::vector<Eigen::MatrixXd> value(na, Eigen::MatrixXd::Zero(ne, nb));
+    for (ActionId a = 0; a < na; ++a) {
+      accumulate(policy, h, s, a, reach[a], value[a]);
+      value[a].colwise() -= cache_.cost[static_cast<size_t>(s) * na + a];
+    }
+    return chooseActions(reach, value);
+  }
+
+ private:
+  // Sum over (s', o) of the projected best next-step pair for every belief point.
+  void accumulate(const AlphaVectorPolicy& policy, int h, StateId s, ActionId a,
+                  Eigen::MatrixXd& reach, Eigen::MatrixXd& value) const {
+    const size_t i = static_cast<size_t>(s) * m_.numActions() + a;
+    const Eigen::MatrixXd& env = cache_.env[i];
+    for (const auto& [sn, ts] : cache_.next[i]) {
+      const AlphaSet& prev = policy.at(h - 1, sn);
+      const Eigen::MatrixXd& obs = cache_.obs[static_cast<size_t>(sn) * m_.numActions() + a];
+      for (ObsId o = 0; o < m_.numObservations(); ++o) {
+        if (obs.col(o).isZero(0.0)) continue;
+        // proj(e, k) = T_s(s,a,e,s') sum_e' T_e(e, e') O(s', e', o) alpha_k(e')
+        const Eigen::MatrixXd pr = ts.asDiagonal() * (env * (obs.col(o).asDiagonal() * prev.reach));
+        const Eigen::MatrixXd pv = ts.asDiagonal() * (env * (obs.col(o).asDiagonal() * prev.value));
+        const Eigen::VectorXd mass_e = ts.cwiseProduct(env * obs.col(o));
+        const Eigen::MatrixXd sr = points_ * pr, sv = points_ * pv;  // nb x K
+        const Eigen::VectorXd mass = points_ * mass_e;
+        for (int b = 0; b < points_.rows(); ++b) {
+          int k;
+          if (mass[b] > 0.0) {
+            k = selectPair(prev, sr.row(b).transpose(), sv.row(b).transpose(), tol_ * mass[b]);
+          } else {  // branch impossible at b: pick the pair best on average
+            k = selectPair(prev, pr.colwise().sum().transpose(), pv.colwise().sum().transpose(),
+                           tol_ * mass_e.sum());
+          }
+          reach.col(b) += pr.col(k);
+          value.col(b) += pv.col(k);
+        }
+      }
+    }
+  }
+
+  // At each belief point the lexicographically best action; identical pairs are merged.
+  AlphaSet chooseActions(const std::vector<Eigen::MatrixXd>& reach,
+                         const std::vector<Eigen::MatrixXd>& value) const {
+    const int na = static_cast<int>(reach.size()), nb = static_cast<int>(points_.rows());
+    std::vector<Eigen::VectorXd> out_r, out_v;
+    AlphaSet set;
+    for (int b = 0; b < nb; ++b) {
+      const Eigen::VectorXd bel = points_.row(b).transpose();
+      const int a = detail::lexicographicArgmax(
+          na, tol_, [&](int x) { return reach[x].col(b).dot(bel); },
+          [&](int x) { return value[x].col(b).dot(bel); });
+      bool duplicate = false;
+      for (size_t k = 0; k < out_r.size() && !duplicate; ++k)
+        duplicate = set.action[k] == a && out_r[k] == reach[a].col(b) && out_v[k] == value[a].col(b);
+      if (duplicate) continue;
+      out_r.push_back(reach[a].col(b));
+      out_v.push_back(value[a].col(b));
+      set.action.push_back(a);
+    }
+    const int ne = m_.numEnvs(), k = static_cast<int>(out_r.size());
+    set.reach.resize(ne, k);
+    set.value.resize(ne, k);
+    for (int j = 0; j < k; ++j) {
+      set.reach.col(j) = out_r[j];
+      set.value.col(j) = out_v[j];
+    }
+    return set;
+  }
+
+  const Momdp& m_;
+  const ModelCache& cache_;
+  const Eigen::MatrixXd& points_;
+  double tol_;
+};
+
+}  // namespace
+
+TaskPolicyPtr synthesizeMomdpPolicy(const Momdp& m, const std::vector<StateId>& goal, int horizon,
+                                    const Belief& initial, const std::vector<StateId>& start_states,
+                                    const SynthesisOptions& options) {
+  if (horizon < 0) throw ModelError("synthesizeMomdpPolicy: negative horizon");
+  if (initial.size() != m.numEnvs())
+    throw ModelError("synthesizeMomdpPolicy: initial belief has the wrong size");
+  const int ns = m.numStates(), ne = m.numEnvs();
+  auto policy =
+      std::make_shared<AlphaVectorPolicy>(horizon, ns, goalMask(m, goal), options.reach_tolerance);
+  for (StateId s = 0; s < ns; ++s)
+    policy->at(0, s) = constantSet(ne, policy->isGoal(s) ? 1.0 : 0.0, m.idleAction());
+  const Eigen::MatrixXd points =
+      detail::collectBeliefPoints(m, initial, start_states, horizon, options.max_belief_points,
+                                  options.belief_merge_distance);
+  const ModelCache cache = buildCache(m);
+  const Backup backup(m, cache, points, options.reach_tolerance);
+  for (int h = 1; h <= horizon; ++h)
+    for (StateId s = 0; s < ns; ++s)
+      policy->at(h, s) =
+          policy->isGoal(s) ? constantSet(ne, 1.0, m.idleAction()) : backup.run(*policy, h, s);
+  return policy;
+}
+
+}  // namespace dtpp

@@ -1,0 +1,11 @@
+#include "dtpp/core/task.hpp"
+
+#include <algorithm>
+
+namespace dtpp {
+
+bool Task::isCandidate(AgentId a) const {
+  return candidates.empty() || std::find(candidates.begin(), candidates.end(), a) != candidates.end();
+}
+
+}  // namespace dtpp

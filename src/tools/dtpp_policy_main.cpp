@@ -1,0 +1,83 @@
+// dtpp_policy: synthesize every task's policy of a scenario and print V_G and V_J at t0 for each
+// candidate agent at its start cell under the prior belief.
+
+#include <CLI/CLI.hpp>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "dtpp/core/error.hpp"
+#include "dtpp/core/task_synthesis.hpp"
+
+namespace {
+
+struct Row {
+  dtpp::TaskId task;
+  dtpp::AgentId agent;
+  dtpp::Cell cell;
+  double reach;
+  double cost;
+};
+
+std::vector<Row> evaluate(const dtpp::Scenario& sc, int only_task) {
+  const dtpp::Momdp m = dtpp::buildGridMomdp(sc.world, sc.model);
+  const dtpp::Belief prior = dtpp::priorBelief(sc.world);
+  std::vector<Row> rows;
+  for (const dtpp::Task& task : sc.tasks) {
+    if (only_task >= 0 && task.id != only_task) continue;
+    std::vector<dtpp::StateId> starts;
+    for (const auto& a : sc.agents)
+      if (task.isCandidate(a.id)) starts.push_back(sc.world.stateOf(a.start));
+    const auto policy = dtpp::synthesizeTaskPolicy(m, sc.world, task, prior, starts,
+                                                   dtpp::synthesisOptions(sc.planner));
+    for (const auto& a : sc.agents) {
+      if (!task.isCandidate(a.id)) continue;
+      const auto v = policy->evaluate(task.horizon(), sc.world.stateOf(a.start), prior);
+      rows.push_back({task.id, a.id, a.start, v.reach_probability, -v.value_cost});
+    }
+  }
+  return rows;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Synthesize each task's policy and print V_G and V_J at t0 (see README)."};
+  std::string scenario_path;
+  int task_id = -1;
+  bool json = false;
+  app.add_option("--scenario", scenario_path, "scenario YAML file")->required();
+  app.add_option("--task", task_id, "only this task id");
+  app.add_flag("--json", json, "print JSON instead of a table");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const dtpp::Scenario sc = dtpp::loadScenario(scenario_path);
+    if (task_id >= 0 && !sc.task(task_id))
+      throw dtpp::InputError(scenario_path, "--task", std::to_string(task_id),
+                             "the scenario has no task with this id");
+    const std::vector<Row> rows = evaluate(sc, task_id);
+    if (json) {
+      nlohmann::json out = {{"values", nlohmann::json::array()}};
+      for (const Row& r : rows)
+        out["values"].push_back({{"task", r.task},
+                                 {"agent", r.agent},
+                                 {"cell", {r.cell.x, r.cell.y}},
+                                 {"reach_probability", r.reach},
+                                 {"expected_cost", r.cost}});
+      std::cout << out.dump(2) << "\n";
+    } else {
+      std::cout << "task  agent  cell      reach_probability  expected_cost\n";
+      for (const Row& r : rows)
+        std::cout << std::setw(4) << r.task << std::setw(7) << r.agent << "  [" << r.cell.x << ", "
+                  << r.cell.y << "]" << std::setw(20) << std::fixed << std::setprecision(6)
+                  << r.reach << std::setw(15) << r.cost << "\n";
+    }
+  } catch (const dtpp::InputError& e) {
+    std::cerr << "dtpp_policy: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "dtpp_policy: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
