@@ -1,0 +1,76 @@
+#pragma once
+// TeamTransport over LCM (issue 6): raw subscriptions (never the generated typed handlers, which
+// can throw through LCM's C code on hostile bytes), queue capacity raised from LCM's default of
+// 30, handleTimeout-based polling, and an up-front route check plus a loopback self-test so that
+// a broken multicast setup fails fast with a TransportError instead of hanging.
+
+#include <array>
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "dtpp/comm/lcm_url.hpp"
+#include "dtpp/comm/team_transport.hpp"
+
+namespace lcm {
+class LCM;
+class Subscription;
+struct ReceiveBuffer;
+}  // namespace lcm
+
+namespace dtpp {
+
+struct LcmTransportOptions {
+  /// LCM provider URL: "udpm://GROUP:PORT?ttl=N" or "memq://" (in-process, one instance only).
+  std::string url = kDefaultLcmUrl;
+  /// udpm only: verify /proc/net/route has a usable route for the group before starting LCM.
+  bool check_route = true;
+  /// udpm only: kernel receive buffer (SO_RCVBUF) requested through LCM's recv_buf_size URL
+  /// option when the URL does not set one; 0 keeps the kernel default. With the usual default
+  /// (net.core.rmem_default = 212992 bytes) a burst of 500 small datagrams on loopback lost
+  /// ~45% before LCM saw them. The kernel caps the request at net.core.rmem_max.
+  int recv_buf_size = 2 << 20;
+  /// udpm only: publish a probe on a private channel and require it back within this time;
+  /// 0 disables the self-test.
+  int self_test_timeout_ms = 2000;
+};
+
+class LcmTransport final : public TeamTransport {
+ public:
+  /// Throws InputError for a bad URL or configuration, TransportError when the route check, LCM
+  /// start-up or the self-test fails (the message says how to fix the network namespace).
+  LcmTransport(TransportConfig config, LcmTransportOptions options = {});
+  ~LcmTransport() override;
+
+  const LcmTransportOptions& options() const { return options_; }
+  /// The URL handed to LCM (options().url plus recv_buf_size when added).
+  const std::string& effectiveUrl() const { return effective_url_; }
+  /// Round-trip time the self-test measured (0 when it did not run).
+  std::chrono::microseconds selfTestTime() const { return self_test_time_; }
+
+ protected:
+  bool backendPublish(TeamChannel c, const std::string& channel, const std::uint8_t* data,
+                      std::size_t size) override;
+  void backendSubscribe(TeamChannel c, const std::string& channel) override;
+  bool backendWait(std::chrono::milliseconds timeout) override;
+
+ private:
+  struct CallbackContext {
+    LcmTransport* self = nullptr;
+    TeamChannel channel = TeamChannel::kBarrier;
+  };
+  static void onRaw(const lcm::ReceiveBuffer* rbuf, const std::string& channel,
+                    CallbackContext* context);
+  void selfTest(const LcmUrl& url);
+
+  LcmTransportOptions options_;
+  std::string effective_url_;
+  std::unique_ptr<lcm::LCM> lcm_;
+  std::array<CallbackContext, kNumTeamChannels> contexts_{};
+  std::array<lcm::Subscription*, kNumTeamChannels> subscriptions_{};
+  std::chrono::microseconds self_test_time_{0};
+};
+
+}  // namespace dtpp

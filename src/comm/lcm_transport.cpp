@@ -1,0 +1,125 @@
+#include "dtpp/comm/lcm_transport.hpp"
+
+#include <unistd.h>
+
+#include <climits>
+#include <lcm/lcm-cpp.hpp>
+
+#include "dtpp/comm/multicast_route.hpp"
+#include "dtpp/comm/transport_error.hpp"
+#include "dtpp/core/error.hpp"
+
+namespace dtpp {
+namespace {
+
+// Upper bound on buffers handled per poll() after the first one, so a flood cannot keep poll()
+// from returning.
+constexpr int kMaxDrainPerPoll = 1 << 16;
+
+const char* netnsHint() {
+  return " Inside a private network namespace run `ip link set lo up multicast on; ip route add "
+         "224.0.0.0/4 dev lo` (test/comm/run_in_netns.sh does this).";
+}
+
+void onProbe(const lcm::ReceiveBuffer*, const std::string&, bool* received) {
+  *received = true;
+}
+
+}  // namespace
+
+LcmTransport::LcmTransport(TransportConfig config, LcmTransportOptions options)
+    : TeamTransport(std::move(config)), options_(std::move(options)) {
+  if (options_.url.empty()) options_.url = kDefaultLcmUrl;
+  const LcmUrl url = parseLcmUrl(options_.url);  // InputError on a bad URL
+  if (options_.recv_buf_size < 0) {
+    throw InputError("lcm options", "recv_buf_size", std::to_string(options_.recv_buf_size),
+                     "must be >= 0 (bytes; 0 keeps the kernel default)");
+  }
+  if (options_.self_test_timeout_ms < 0) {
+    throw InputError("lcm options", "self_test_timeout_ms",
+                     std::to_string(options_.self_test_timeout_ms), "must be >= 0 (ms)");
+  }
+  const bool udpm = url.provider == LcmUrl::Provider::kUdpm;
+  if (udpm && options_.check_route) {
+    const MulticastRouteCheck route = checkMulticastRoute(url.group_host_order);
+    if (!route.ok) throw TransportError("LcmTransport(" + options_.url + "): " + route.message);
+  }
+  effective_url_ = options_.url;
+  if (udpm && url.recv_buf_size == 0 && options_.recv_buf_size > 0) {
+    effective_url_ += (effective_url_.find('?') == std::string::npos ? "?" : "&");
+    effective_url_ += "recv_buf_size=" + std::to_string(options_.recv_buf_size);
+  }
+  lcm_ = std::make_unique<lcm::LCM>(effective_url_);
+  if (!lcm_->good()) {
+    throw TransportError("LcmTransport(" + effective_url_ +
+                         "): LCM failed to start (see its message on stderr)." + netnsHint());
+  }
+  for (const TeamChannel c : kAllTeamChannels) contexts_[channelIndex(c)] = {this, c};
+  if (udpm && options_.self_test_timeout_ms > 0) selfTest(url);
+}
+
+// LCM first: its subscriptions point into contexts_.
+LcmTransport::~LcmTransport() {
+  lcm_.reset();
+}
+
+void LcmTransport::selfTest(const LcmUrl& url) {
+  using Clock = std::chrono::steady_clock;
+  // A channel nobody else uses: other robots' LCM threads discard the probe.
+  const std::string channel = "DTPP_" + std::to_string(config().team) + "_SELFTEST_" +
+                              std::to_string(config().self_id) + "_" +
+                              std::to_string(static_cast<long>(::getpid()));
+  bool received = false;
+  lcm::Subscription* sub = lcm_->subscribeFunction(channel, &onProbe, &received);
+  if (!sub) throw TransportError("LcmTransport: LCM subscribe failed during the self-test");
+  const std::uint8_t probe[8] = {'d', 't', 'p', 'p', 'p', 'r', 'o', 'b'};
+  const auto start = Clock::now();
+  const auto deadline = start + std::chrono::milliseconds(options_.self_test_timeout_ms);
+  bool failed = lcm_->publish(channel, probe, sizeof(probe)) != 0;
+  while (!failed && !received) {
+    const auto now = Clock::now();
+    if (now >= deadline) break;
+    const auto left = std::chrono::ceil<std::chrono::milliseconds>(deadline - now).count();
+    failed = lcm_->handleTimeout(static_cast<int>(left < 100 ? left : 100)) < 0;
+  }
+  self_test_time_ = std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - start);
+  lcm_->unsubscribe(sub);
+  if (!received) {
+    throw TransportError(
+        "LcmTransport(" + options_.url +
+        "): multicast self-test failed: a probe "
+        "published to group " +
+        url.group + " did not come back within " + std::to_string(options_.self_test_timeout_ms) +
+        " ms, so multicast does not loop back on this host's route." + netnsHint());
+  }
+}
+
+void LcmTransport::onRaw(const lcm::ReceiveBuffer* rbuf, const std::string&,
+                         CallbackContext* context) {
+  // Runs inside LCM's C dispatch: copy only, never decode or throw here.
+  context->self->enqueueReceived(context->channel, rbuf->data, rbuf->data_size);
+}
+
+bool LcmTransport::backendPublish(TeamChannel, const std::string& channel, const std::uint8_t* data,
+                                  std::size_t size) {
+  if (size > static_cast<std::size_t>(UINT_MAX)) return false;
+  return lcm_->publish(channel, data, static_cast<unsigned int>(size)) == 0;
+}
+
+void LcmTransport::backendSubscribe(TeamChannel c, const std::string& channel) {
+  const int i = channelIndex(c);
+  lcm::Subscription* sub = lcm_->subscribeFunction(channel, &LcmTransport::onRaw, &contexts_[i]);
+  if (!sub) throw TransportError("LcmTransport: LCM subscribe to " + channel + " failed");
+  // LCM queues 30 messages per subscription by default and silently drops the rest.
+  sub->setQueueCapacity(config().queue_capacity);
+  subscriptions_[i] = sub;
+}
+
+bool LcmTransport::backendWait(std::chrono::milliseconds timeout) {
+  const auto ms = timeout.count() > INT_MAX ? INT_MAX : static_cast<int>(timeout.count());
+  int rc = lcm_->handleTimeout(ms);
+  for (int n = 0; rc > 0 && n < kMaxDrainPerPoll; ++n) rc = lcm_->handleTimeout(0);
+  return rc >= 0;
+}
+
+}  // namespace dtpp
