@@ -105,6 +105,8 @@ void randomizeMessage(dtpp_lcm::maxsum_batch_t& m, const MessageLimits& lim, std
   m.step = randomStep(lim, rng);
   m.iteration = uniformInt(rng, 0, std::min(lim.max_iterations, 100));
   m.changed = static_cast<std::int8_t>(uniformInt(rng, 0, 1));
+  m.phase = static_cast<std::int8_t>(uniformInt(rng, 0, 2));
+  m.decision = uniformInt(rng, -1, 50);
   m.entries.clear();
   const int n = uniformInt(rng, 0, std::min(lim.max_entries, 6));
   for (int i = 0; i < n; ++i) {

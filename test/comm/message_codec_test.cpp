@@ -98,9 +98,9 @@ TEST(MessageCodec, MaxSumBatchValuesAreBitIdentical) {
     ASSERT_EQ(d.entries[k].values.size(), values.size());
     EXPECT_EQ(std::memcmp(d.entries[k].values.data(), values.data(), values.size() * 8), 0);
   }
-  // Wire size: 8 hash + 36 header + 4 step + 4 iteration + 1 changed + 2 count, and per entry
-  // 1 kind + 4 receiver + 4 task + 2 count + 8 per value.
-  EXPECT_EQ(bytes.size(), 8u + 36 + 4 + 4 + 1 + 2 + 3 * (1 + 4 + 4 + 2 + 8 * 5));
+  // Wire size: 8 hash + 36 header + 4 step + 4 iteration + 1 changed + 1 phase + 4 decision
+  // + 2 count, and per entry 1 kind + 4 receiver + 4 task + 2 count + 8 per value.
+  EXPECT_EQ(bytes.size(), 8u + 36 + 4 + 4 + 1 + 1 + 4 + 2 + 3 * (1 + 4 + 4 + 2 + 8 * 5));
 }
 
 TEST(MessageCodec, StateTransferRoundTripWithNoTaskCommitment) {
