@@ -37,7 +37,7 @@ endif()
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES dtpp_model
+  LIBRARIES dtpp_model dtpp_allocation dtpp_local dtpp_loop
   CATKIN_DEPENDS roscpp rospy std_msgs geometry_msgs nav_msgs visualization_msgs tf2 tf2_ros message_runtime)
 
 # Each module owns one fragment in cmake/modules/ (NN_name.cmake, included in order), so that

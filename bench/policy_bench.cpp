@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "../test/core/model/exact_belief_tree.hpp"
@@ -35,15 +36,15 @@ GridWorld randomGrid(int w, int h, double obstacle_density, std::uint64_t seed) 
   for (auto& r : rows)
     for (char& c : r)
       if (std::uniform_real_distribution<double>(0, 1)(rng) < obstacle_density) c = '#';
-  rows[0][w - 1] = '.';
   rows[h - 1][0] = '.';
+  rows[h - 1 - 40][45] = '.';
   return test::gridFromRows(rows);
 }
 
 void benchMdp(int reps) {
-  const GridWorld w = randomGrid(64, 64, 0.2, 1);
+  const GridWorld w = randomGrid(64, 64, 0.15, 1);
   const Momdp m = buildGridMomdp(w, GridModelParams{});
-  const StateId goal = w.stateOf({63, 63});
+  const StateId goal = w.stateOf({45, 40});  // 85 moves from [0, 0] without obstacles
   std::vector<double> times;
   double reach = 0;
   for (int i = 0; i < reps; ++i)
@@ -55,8 +56,8 @@ void benchMdp(int reps) {
               m.numStates(), median(times), *std::min_element(times.begin(), times.end()), reach);
 }
 
-void benchMomdp(const std::vector<std::string>& rows, Cell start, Cell goal_cell, int reps,
-                int points, bool exact) {
+void benchMomdp(const std::vector<std::string>& rows, Cell start, Cell goal_cell, int horizon,
+                int reps, int points, bool exact) {
   const GridWorld w = test::gridFromRows(rows);
   const Momdp m = buildGridMomdp(w, GridModelParams{});
   const StateId s0 = w.stateOf(start), goal = w.stateOf(goal_cell);
@@ -67,16 +68,16 @@ void benchMomdp(const std::vector<std::string>& rows, Cell start, Cell goal_cell
   PolicyValue v;
   for (int i = 0; i < reps; ++i)
     times.push_back(timeMs([&] {
-      auto p = synthesizeMomdpPolicy(m, {goal}, 20, prior, {s0}, opt);
-      v = p->evaluate(20, s0, prior);
+      auto p = synthesizeMomdpPolicy(m, {goal}, horizon, prior, {s0}, opt);
+      v = p->evaluate(horizon, s0, prior);
     }));
-  std::printf("MOMDP 7x5, N_u=%d, tf=20, %d belief points: median %.1f ms; V_G=%.6f V_J=%.6f\n",
-              w.numUncertain(), points, median(times), v.reach_probability, v.value_cost);
+  std::printf("MOMDP 7x5, N_u=%d, tf=%d, %d belief points: median %.1f ms; V_G=%.6f V_J=%.6f\n",
+              w.numUncertain(), horizon, points, median(times), v.reach_probability, v.value_cost);
   if (!exact) return;
   test::ExactBeliefTree tree(m, goalMask(m, {goal}));
   const std::vector<double> b(prior.data(), prior.data() + prior.size());
   std::pair<double, double> ex;
-  const double ms = timeMs([&] { ex = tree.value(20, s0, b); });
+  const double ms = timeMs([&] { ex = tree.value(horizon, s0, b); });
   std::printf("  exact belief tree: V_G=%.6f V_J=%.6f (%.0f ms, %zu nodes); gap V_G %.2e, V_J %.2e\n",
               ex.first, ex.second, ms, tree.memoSize(), ex.first - v.reach_probability,
               ex.second - v.value_cost);
@@ -85,11 +86,19 @@ void benchMomdp(const std::vector<std::string>& rows, Cell start, Cell goal_cell
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
   const int reps = argc > 1 ? std::atoi(argv[1]) : 5;
+  const bool exact = argc > 2 && std::string(argv[2]) == "--exact";
   benchMdp(reps * 4);
-  const std::vector<std::string> three = {".......", ".#u#...", "...#u#.", ".#u#...", "......."};
-  const std::vector<std::string> four = {".......", ".#u#.u.", "...#...", ".#u#.u.", "......."};
-  for (int pts : {32, 64, 128}) benchMomdp(three, {0, 0}, {6, 4}, reps, pts, pts == 64);
-  for (int pts : {32, 64}) benchMomdp(four, {0, 0}, {6, 4}, reps, pts, pts == 64);
+  // A wall at x = 3 whose two gaps are uncertain; the others sit beside the ways around.
+  const std::vector<std::string> three = {"...#...", "...u...", "...#.u.", "...u...", "...#..."};
+  const std::vector<std::string> four = {"...#...", "...u...", ".u.#.u.", "...u...", "...#..."};
+  for (int pts : {32, 64, 128}) benchMomdp(three, {0, 0}, {6, 0}, 20, reps, pts, false);
+  for (int pts : {32, 64, 128}) benchMomdp(four, {0, 0}, {6, 0}, 20, reps, pts, false);
+  // Gap to the exact belief-tree value where that is computable (shorter horizons).
+  for (int h : {8, 10}) {
+    benchMomdp(three, {0, 0}, {6, 0}, h, reps, 64, exact);
+    benchMomdp(four, {0, 0}, {6, 0}, h, reps, 64, exact);
+  }
   return 0;
 }

@@ -25,6 +25,11 @@ struct SynthesisOptions {
 /// Goal set G as a membership vector over S.
 std::vector<bool> goalMask(const Momdp& m, const std::vector<StateId>& goal);
 
+/// Fewest transitions from each state to G in the support graph of T_s (any action, any e);
+/// INT_MAX where G is unreachable. A state with distance > h has V_G = V_J = 0 and IDLE at h
+/// steps to go, which both solvers use to skip its backup.
+std::vector<int> goalDistance(const Momdp& m, const std::vector<bool>& goal);
+
 /// Exact backward DP for an MDP (requires m.isMdp()). Cost O(horizon * sum of transitions).
 TaskPolicyPtr synthesizeMdpPolicy(const Momdp& m, const std::vector<StateId>& goal, int horizon,
                                   const SynthesisOptions& options = {});

@@ -6,7 +6,6 @@
 
 #include "dtpp/core/error.hpp"
 #include "dtpp/core/synthesis.hpp"
-#include "lexicographic.hpp"
 
 namespace dtpp {
 namespace {
@@ -69,6 +68,7 @@ TaskPolicyPtr synthesizeMdpPolicy(const Momdp& m, const std::vector<StateId>& go
   if (horizon < 0) throw ModelError("synthesizeMdpPolicy: negative horizon");
   auto policy = std::make_shared<MdpPolicy>(horizon, m.numStates(), goalMask(m, goal));
   const Csr csr = flatten(m);
+  const std::vector<int> dist = goalDistance(m, policy->goal_);
   const int ns = m.numStates(), na = m.numActions();
   const ActionId idle = m.idleAction();
   std::vector<double> q_reach(na), q_value(na);
@@ -76,16 +76,23 @@ TaskPolicyPtr synthesizeMdpPolicy(const Momdp& m, const std::vector<StateId>& go
     policy->reach_[policy->at(0, s)] = policy->goal_[s] ? 1.0 : 0.0;
     policy->action_[policy->at(0, s)] = idle;
   }
+  std::vector<char> is_goal(ns);
+  for (StateId s = 0; s < ns; ++s) is_goal[s] = policy->goal_[s];
+  const double tol = options.reach_tolerance;
   for (int h = 1; h <= horizon; ++h) {
     const double* prev_reach = &policy->reach_[policy->at(h - 1, 0)];
     const double* prev_value = &policy->value_[policy->at(h - 1, 0)];
+    double* reach = &policy->reach_[policy->at(h, 0)];
+    double* value = &policy->value_[policy->at(h, 0)];
+    ActionId* action = &policy->action_[policy->at(h, 0)];
     for (StateId s = 0; s < ns; ++s) {
-      const size_t i = policy->at(h, s);
-      if (policy->goal_[s]) {
-        policy->reach_[i] = 1.0;
-        policy->action_[i] = idle;
+      action[s] = idle;
+      if (is_goal[s]) {
+        reach[s] = 1.0;
         continue;
       }
+      if (dist[s] > h) continue;  // G out of reach in h steps: (0, 0, IDLE), as a backup gives
+      double best_reach = -1.0;
       for (ActionId a = 0; a < na; ++a) {
         const int row = s * na + a;
         double r = 0.0, v = -csr.cost[row];
@@ -95,13 +102,15 @@ TaskPolicyPtr synthesizeMdpPolicy(const Momdp& m, const std::vector<StateId>& go
         }
         q_reach[a] = r;
         q_value[a] = v;
+        if (r > best_reach) best_reach = r;
       }
-      const int best = detail::lexicographicArgmax(
-          na, options.reach_tolerance, [&](int a) { return q_reach[a]; },
-          [&](int a) { return q_value[a]; });
-      policy->reach_[i] = q_reach[best];
-      policy->value_[i] = q_value[best];
-      policy->action_[i] = best;
+      // Lexicographic: V_G within tol of the best, then the largest V_J, then the lowest action.
+      int best = -1;
+      for (ActionId a = 0; a < na; ++a)
+        if (q_reach[a] >= best_reach - tol && (best < 0 || q_value[a] > q_value[best])) best = a;
+      reach[s] = q_reach[best];
+      value[s] = q_value[best];
+      action[s] = best;
     }
   }
   return policy;

@@ -229,10 +229,18 @@ TaskPolicyPtr synthesizeMomdpPolicy(const Momdp& m, const std::vector<StateId>& 
                                   options.belief_merge_distance);
   const ModelCache cache = buildCache(m);
   const Backup backup(m, cache, points, options.reach_tolerance);
+  std::vector<bool> goal_mask(ns);
+  for (StateId s = 0; s < ns; ++s) goal_mask[s] = policy->isGoal(s);
+  const std::vector<int> dist = goalDistance(m, goal_mask);
   for (int h = 1; h <= horizon; ++h)
-    for (StateId s = 0; s < ns; ++s)
-      policy->at(h, s) =
-          policy->isGoal(s) ? constantSet(ne, 1.0, m.idleAction()) : backup.run(*policy, h, s);
+    for (StateId s = 0; s < ns; ++s) {
+      if (policy->isGoal(s))
+        policy->at(h, s) = constantSet(ne, 1.0, m.idleAction());
+      else if (dist[s] > h)  // G out of reach in h steps under any environment
+        policy->at(h, s) = constantSet(ne, 0.0, m.idleAction());
+      else
+        policy->at(h, s) = backup.run(*policy, h, s);
+    }
   return policy;
 }
 

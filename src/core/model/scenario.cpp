@@ -124,7 +124,7 @@ PlannerParams parsePlanner(const YamlReader& scenario) {
     if (out < lo || out > hi)
       r.child(key).fail("must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   };
-  positive("lookahead", p.lookahead, 1, 8);
+  positive("lookahead", p.lookahead, 1, 6);
   positive("max_iterations", p.max_iterations, 1, 100000);
   positive("max_candidates", p.max_candidates, 1, 20);
   positive("max_belief_points", p.max_belief_points, 1, 4096);

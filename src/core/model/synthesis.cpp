@@ -1,5 +1,8 @@
 #include "dtpp/core/synthesis.hpp"
 
+#include <climits>
+#include <deque>
+
 #include "dtpp/core/error.hpp"
 
 namespace dtpp {
@@ -11,6 +14,33 @@ std::vector<bool> goalMask(const Momdp& m, const std::vector<StateId>& goal) {
     mask[s] = true;
   }
   return mask;
+}
+
+std::vector<int> goalDistance(const Momdp& m, const std::vector<bool>& goal) {
+  // Reverse BFS over the support graph.
+  std::vector<std::vector<StateId>> predecessors(m.numStates());
+  for (StateId s = 0; s < m.numStates(); ++s)
+    for (ActionId a = 0; a < m.numActions(); ++a)
+      for (EnvId e = 0; e < m.numEnvs(); ++e)
+        for (const Outcome& o : m.stateTransition(s, a, e))
+          if (o.probability > 0.0 && o.index != s) predecessors[o.index].push_back(s);
+  std::vector<int> dist(m.numStates(), INT_MAX);
+  std::deque<StateId> queue;
+  for (StateId s = 0; s < m.numStates(); ++s)
+    if (goal[s]) {
+      dist[s] = 0;
+      queue.push_back(s);
+    }
+  while (!queue.empty()) {
+    const StateId s = queue.front();
+    queue.pop_front();
+    for (StateId p : predecessors[s])
+      if (dist[p] == INT_MAX) {
+        dist[p] = dist[s] + 1;
+        queue.push_back(p);
+      }
+  }
+  return dist;
 }
 
 TaskPolicyPtr synthesizePolicy(const Momdp& m, const std::vector<StateId>& goal, int horizon,

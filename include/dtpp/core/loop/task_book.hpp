@@ -1,0 +1,59 @@
+#pragma once
+// The team's task set K over time (paper: Update_task): tasks appear at t0 (listed in the scenario
+// or generated), record which candidates entered their goal set in [t0, tf], pay out at tf and
+// disappear.
+
+#include <map>
+#include <optional>
+#include <set>
+#include <vector>
+
+#include "dtpp/core/loop/policy_library.hpp"
+#include "dtpp/core/loop/task_generator.hpp"
+#include "dtpp/core/scenario.hpp"
+
+namespace dtpp {
+
+/// A task of the set with its policy and the candidates that have arrived.
+struct ActiveTask {
+  Task task;
+  TaskPolicyPtr policy;
+  std::set<AgentId> arrived;
+};
+
+/// A task whose deadline came: the reward paid for its arrivals.
+struct CollectedReward {
+  TaskId task = 0;
+  int arrivals = 0;
+  double reward = 0.0;
+};
+
+class TaskBook {
+ public:
+  TaskBook(const Scenario& scenario, PolicyLibrary& library);
+
+  /// Adds the tasks that start at t (scenario list, then the generator) and records arrivals of
+  /// robots already in their goal sets. Call once per t, before planning.
+  void update(Time t, const std::map<AgentId, Cell>& cells);
+  /// Records arrivals at time t (after the step that led to t) and pays out the tasks with
+  /// tf == t, which leave the book.
+  std::vector<CollectedReward> advance(Time t, const std::map<AgentId, Cell>& cells);
+  /// Adds an externally announced task (ROS task topic); throws std::invalid_argument for a
+  /// duplicate id.
+  void add(const Task& task, Time now, const std::map<AgentId, Cell>& cells);
+
+  /// Tasks alive at t, by id.
+  const std::map<TaskId, ActiveTask>& tasks() const { return tasks_; }
+  int tasksSeen() const { return static_cast<int>(seen_.size()); }
+
+ private:
+  void recordArrivals(ActiveTask& task, const std::map<AgentId, Cell>& cells);
+
+  const Scenario& scenario_;
+  PolicyLibrary& library_;
+  std::optional<TaskGenerator> generator_;
+  std::map<TaskId, ActiveTask> tasks_;
+  std::set<TaskId> seen_;
+};
+
+}  // namespace dtpp

@@ -1,0 +1,80 @@
+// dtpp_run: the offline closed loop on a scenario; writes a JSONL trace and a JSON summary.
+
+#include <CLI/CLI.hpp>
+#include <fstream>
+#include <iostream>
+
+#include "dtpp/core/error.hpp"
+#include "dtpp/core/loop/trace_io.hpp"
+#include "dtpp/core/task_synthesis.hpp"
+
+namespace {
+
+int defaultSteps(const dtpp::Scenario& s) {
+  if (s.task_generator) return 100;
+  int steps = 1;
+  for (const dtpp::Task& t : s.tasks) steps = std::max(steps, t.tf);
+  return steps;
+}
+
+std::ofstream openOutput(const std::string& path, const char* flag) {
+  std::ofstream out(path);
+  if (!out) throw dtpp::InputError(path, flag, path, "cannot open the file for writing");
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Run the DTPP closed loop on a scenario (see README, 'dtpp_run')."};
+  std::string scenario_path, trace_path, summary_path, allocator = "maxsum";
+  int steps = -1;
+  std::uint64_t seed = 1;
+  bool no_local = false, quiet = false;
+  app.add_option("--scenario", scenario_path, "scenario YAML file")->required();
+  app.add_option("--steps", steps, "steps to run (default: the last tf, or 100 with a task generator)")
+      ->check(CLI::Range(0, 1000000));
+  app.add_option("--seed", seed, "seed of the world (flips, observations) and generated tasks");
+  app.add_option("--trace", trace_path, "write the trace (JSON Lines) to this file");
+  app.add_option("--summary", summary_path, "write the summary (JSON) to this file");
+  app.add_option("--allocator", allocator, "maxsum, bounded, exact or greedy")
+      ->check(CLI::IsMember({"maxsum", "bounded", "exact", "greedy"}));
+  app.add_flag("--no-local-resolution", no_local, "robots follow their policies; collisions possible");
+  app.add_flag("--quiet", quiet, "print nothing but errors");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const dtpp::Scenario sc = dtpp::loadScenario(scenario_path);
+    const dtpp::Momdp planning = dtpp::buildGridMomdp(sc.world, sc.model);
+    dtpp::GridModelParams exec_params = sc.model;
+    exec_params.move_failure_probability = 0.0;
+    const dtpp::Momdp execution = dtpp::buildGridMomdp(sc.world, exec_params);
+    dtpp::PolicyLibrary library(planning, sc.world, dtpp::synthesisOptions(sc.planner));
+    dtpp::ClosedLoopOptions options;
+    options.seed = seed;
+    options.planner = dtpp::plannerOptions(sc.planner);
+    options.planner.allocator = *dtpp::parseAllocatorKind(allocator);
+    options.planner.local_resolution = !no_local;
+    std::ofstream trace;
+    if (!trace_path.empty()) trace = openOutput(trace_path, "--trace");
+    dtpp::ClosedLoop loop(sc, planning, execution, library, options);
+    const dtpp::EpisodeSummary summary =
+        loop.run(steps >= 0 ? steps : defaultSteps(sc), [&](const dtpp::TraceStep& r) {
+          if (trace) trace << dtpp::traceStepToJson(r).dump() << "\n";
+        });
+    const nlohmann::json js = dtpp::summaryToJson(summary);
+    if (!summary_path.empty()) openOutput(summary_path, "--summary") << js.dump(2) << "\n";
+    if (!quiet)
+      std::cout << "steps " << summary.steps << "  reward " << summary.collected_reward << "  cost "
+                << summary.total_cost << "  pure reward " << summary.pure_reward
+                << "  collisions " << summary.vertex_collisions << " vertex, "
+                << summary.swap_collisions << " swap  tasks " << summary.tasks_paid << "/"
+                << summary.tasks_seen << " paid\n";
+  } catch (const dtpp::InputError& e) {
+    std::cerr << "dtpp_run: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "dtpp_run: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
