@@ -1,0 +1,56 @@
+#pragma once
+// The step-synchronous true world behind the robot interface (kinematic simulator): it collects
+// every robot's command for step t, then executes all moves in the true environment, flips the
+// uncertain cells and samples each robot's observation in robot-id order. That is exactly the
+// order in which ClosedLoop consumes the world's random stream, so with the same seed the
+// decentralized team sees the same observations as dtpp_run. Thread-safe.
+
+#include <map>
+#include <mutex>
+#include <optional>
+#include <set>
+
+#include "dtpp/core/loop/grid_world_sim.hpp"
+#include "dtpp/core/scenario.hpp"
+
+namespace dtpp {
+
+/// What a robot learns when step t completes: its cell at t + 1 and its observation o_{t+1}.
+struct RobotArrival {
+  Time step = 0;
+  Cell cell;
+  ObsId observation = 0;
+};
+
+class KinematicWorld {
+ public:
+  KinematicWorld(const Scenario& scenario, std::uint64_t seed);
+
+  /// Command of robot `id` for step t (ignored if t is not the world's current step or the robot
+  /// already commanded). Completes the step when every robot of `members()` has commanded.
+  void submit(AgentId id, Time t, ActionId action);
+  /// The arrival of robot `id` for step t once the step has completed.
+  std::optional<RobotArrival> arrival(AgentId id, Time t) const;
+  /// Robots that must command before a step completes (default: all scenario agents).
+  void setMembers(const std::set<AgentId>& members);
+  /// Completes the current step now, robots without a command staying IDLE (used by simulator
+  /// nodes when a robot went silent).
+  void forceStep();
+
+  Time step() const;
+  std::map<AgentId, Cell> cells() const;
+  EnvId trueEnv() const;
+
+ private:
+  void completeLocked();
+
+  mutable std::mutex mutex_;
+  GridWorldSim sim_;
+  Time t_ = 0;
+  std::set<AgentId> members_;
+  std::map<AgentId, Cell> cells_;
+  std::map<AgentId, ActionId> pending_;
+  std::map<Time, std::map<AgentId, RobotArrival>> arrivals_;
+};
+
+}  // namespace dtpp
