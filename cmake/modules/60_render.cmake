@@ -1,0 +1,25 @@
+# Offscreen renderer (OSMesa software GL, FreeType text, libpng output) and the dtpp_render tool.
+# Only libOSMesa is linked for GL: it exports the gl* entry points itself, and mixing it with
+# libGL (GLX dispatch) would route calls away from the OSMesa context.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(Freetype REQUIRED)
+find_package(PNG REQUIRED)
+
+dtpp_library(NAME dtpp_render DIR src/render
+             DEPS dtpp_model PkgConfig::OSMESA Freetype::Freetype PNG::PNG
+                  nlohmann_json::nlohmann_json Eigen3::Eigen)
+# The library already owns the target name dtpp_render; the executable keeps it as file name.
+dtpp_tool(NAME dtpp_render_tool SOURCE src/tools/dtpp_render_main.cpp
+          LIBS dtpp_render CLI11::CLI11)
+set_target_properties(dtpp_render_tool PROPERTIES OUTPUT_NAME dtpp_render)
+dtpp_gtests(DIR test/render LIBS dtpp_render)
+if(CATKIN_ENABLE_TESTING AND TARGET dtpp_render_cli_test)
+  # The CLI test runs the real executable.
+  add_dependencies(dtpp_render_cli_test dtpp_render_tool)
+  target_compile_definitions(dtpp_render_cli_test PRIVATE
+                             DTPP_RENDER_EXE="$<TARGET_FILE:dtpp_render_tool>")
+endif()
+dtpp_bench(NAME bench_render SOURCE bench/render_bench.cpp LIBS dtpp_render)
+if(TARGET bench_render)
+  target_compile_definitions(bench_render PRIVATE DTPP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

@@ -1,0 +1,293 @@
+#include "dtpp/sim/segway_mpc.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "dtpp/sim/discretization.hpp"
+
+namespace dtpp {
+
+const char* mpcStatusName(MpcStatus s) {
+  switch (s) {
+    case MpcStatus::kSolved:
+      return "solved";
+    case MpcStatus::kShiftedPlan:
+      return "shifted_plan";
+    case MpcStatus::kBalance:
+      return "balance";
+  }
+  return "?";
+}
+
+namespace {
+
+using M = SegwayModel;
+constexpr int kNx = M::kNx;
+constexpr int kNu = M::kNu;
+
+double wrapToPi(double a) {
+  return std::remainder(a, 2.0 * M_PI);
+}
+
+// Shifts a stage-major vector of `count` blocks of `width` entries starting at `offset` one block
+// towards the front; the last block is kept.
+void shiftBlocks(Eigen::VectorXd* v, int offset, int count, int width) {
+  for (int k = 0; k + 1 < count; ++k) {
+    v->segment(offset + k * width, width) = v->segment(offset + (k + 1) * width, width);
+  }
+}
+
+}  // namespace
+
+SegwayMpc::SegwayMpc(const SegwayModel& model, const SegwayMpcParams& params)
+    : model_(model),
+      params_(params),
+      solver_(params.qp),
+      balance_(model, params.balance, params.dt, params.input_limit),
+      n_term_(params.horizon) {
+  if (params.horizon < 2) throw std::invalid_argument("SegwayMpc: horizon must be >= 2");
+  if (!(params.dt > 0.0)) throw std::invalid_argument("SegwayMpc: dt must be > 0");
+  if (!(params.input_limit > 0.0)) throw std::invalid_argument("SegwayMpc: input_limit <= 0");
+  if (params.sqp_iterations < 1) throw std::invalid_argument("SegwayMpc: sqp_iterations < 1");
+  if (params.min_terminal_horizon < 1 || params.min_terminal_horizon > params.horizon) {
+    throw std::invalid_argument("SegwayMpc: min_terminal_horizon outside [1, horizon]");
+  }
+}
+
+SegwayMpc::~SegwayMpc() = default;
+
+void SegwayMpc::setCommand(const RobotCommand& command) {
+  if (!have_command_ || command.sequence != command_.sequence) n_term_ = params_.horizon;
+  command_ = command;
+  have_command_ = true;
+}
+
+void SegwayMpc::reset() {
+  lin_x_.clear();
+  lin_u_.clear();
+  plan_x_.clear();
+  plan_u_.clear();
+  plan_age_ = 0;
+  balancing_ = false;
+  have_warm_ = false;
+  u_prev_.setZero();
+  n_term_ = params_.horizon;
+}
+
+void SegwayMpc::buildQp(const M::State& x0, int n_term) {
+  const int N = params_.horizon;
+  const bool soft = params_.box_penalty_l1 > 0.0 || params_.box_penalty_l2 > 0.0;
+  const int u0 = kNx * (N + 1);  // index of u_0
+  const int s0 = u0 + kNu * N;   // index of the slack of stage 1 (soft boxes only)
+  const int n = s0 + (soft ? N : 0);
+  const int m_dyn = kNx * N;
+  const int m = m_dyn + (soft ? 4 * N : 0);
+  const double psi_eq = model_.equilibriumPitch();
+  const double inf = SparseQp::kInfinity;
+  SparseQp& qp = qp_;
+  qp.num_variables = n;
+  qp.num_constraints = m;
+  qp.P_lower.clear();
+  qp.G.clear();
+  qp.q = Eigen::VectorXd::Zero(n);
+  qp.g_lower.resize(m);
+  qp.g_upper.resize(m);
+  qp.z_lower.resize(n);
+  qp.z_upper.resize(n);
+
+  // Dynamics x_{k+1} - Ad_k x_k - Bd_k u_k = cd_k, linearized along (lin_x_, lin_u_).
+  for (int k = 0; k < N; ++k) {
+    M::StateMatrix A, Ad;
+    M::InputMatrix B, Bd;
+    M::State c, cd;
+    model_.linearize(lin_x_[k], lin_u_[k], &A, &B, &c);
+    zohDiscretize<kNx, kNu>(A, B, c, params_.dt, &Ad, &Bd, &cd);
+    for (int i = 0; i < kNx; ++i) {
+      const int row = kNx * k + i;
+      qp.G.add(row, kNx * (k + 1) + i, 1.0);
+      for (int j = 0; j < kNx; ++j) qp.G.add(row, kNx * k + j, -Ad(i, j));
+      for (int j = 0; j < kNu; ++j) qp.G.add(row, u0 + kNu * k + j, -Bd(i, j));
+      qp.g_lower[row] = qp.g_upper[row] = cd[i];
+    }
+  }
+
+  // Cost: sum_{k>=1} (x_k - x_g)' Q_k (x_k - x_g) + u' R u + rate and difference terms; P = 2H.
+  M::State x_goal = M::State::Zero();
+  x_goal[M::kX] = command_.waypoint.x();
+  x_goal[M::kY] = command_.waypoint.y();
+  x_goal[M::kPsi] = psi_eq;
+  for (int k = 1; k <= N; ++k) {
+    const std::array<double, 7>& Qk = k >= n_term ? params_.Qf : params_.Q;
+    for (int i = 0; i < kNx; ++i) {
+      const int idx = kNx * k + i;
+      qp.P_lower.add(idx, idx, 2.0 * Qk[i]);
+      qp.q[idx] = -2.0 * Qk[i] * x_goal[i];
+    }
+  }
+  for (int k = 0; k < N; ++k) {
+    const int rate_terms = (k < N - 1) ? 2 : 1;  // (u_k - u_{k-1}) and (u_{k+1} - u_k)
+    const int i1 = u0 + kNu * k, i2 = i1 + 1;
+    qp.P_lower.add(i1, i1, 2.0 * (params_.R[0] + params_.Q_diff + params_.Q_rate * rate_terms));
+    qp.P_lower.add(i2, i1, -2.0 * params_.Q_diff);
+    qp.P_lower.add(i2, i2, 2.0 * (params_.R[1] + params_.Q_diff + params_.Q_rate * rate_terms));
+    if (k > 0) {
+      qp.P_lower.add(i1, i1 - kNu, -2.0 * params_.Q_rate);
+      qp.P_lower.add(i2, i2 - kNu, -2.0 * params_.Q_rate);
+    }
+  }
+  qp.q.segment<kNu>(u0) = -2.0 * params_.Q_rate * u_prev_;
+
+  // Bounds: x_0 fixed to the measurement; boxes C (k < N_term) and C_f (k >= N_term) tightened,
+  // as variable bounds (hard) or as rows with a slack (soft).
+  qp.z_lower.segment<kNx>(0) = x0;
+  qp.z_upper.segment<kNx>(0) = x0;
+  const Box2 stage = command_.state_box.shrunk(params_.box_tightening);
+  const Box2 terminal = command_.terminal_box.shrunk(params_.box_tightening);
+  const int other[4] = {M::kV, M::kThetaDot, M::kPsi, M::kPsiDot};
+  for (int k = 1; k <= N; ++k) {
+    const Box2& box = k >= n_term ? terminal : stage;
+    const int b = kNx * k;
+    if (soft) {
+      const int sk = s0 + k - 1;
+      const int row = m_dyn + 4 * (k - 1);
+      const int xy[2] = {M::kX, M::kY};
+      const double lo[2] = {box.x_min, box.y_min}, hi[2] = {box.x_max, box.y_max};
+      for (int a = 0; a < 2; ++a) {
+        qp.G.add(row + 2 * a, b + xy[a], 1.0);  // X - s <= x_max
+        qp.G.add(row + 2 * a, sk, -1.0);
+        qp.g_lower[row + 2 * a] = -inf;
+        qp.g_upper[row + 2 * a] = hi[a];
+        qp.G.add(row + 2 * a + 1, b + xy[a], 1.0);  // X + s >= x_min
+        qp.G.add(row + 2 * a + 1, sk, 1.0);
+        qp.g_lower[row + 2 * a + 1] = lo[a];
+        qp.g_upper[row + 2 * a + 1] = inf;
+        qp.z_lower[b + xy[a]] = -inf;
+        qp.z_upper[b + xy[a]] = inf;
+      }
+      qp.z_lower[sk] = 0.0;
+      qp.z_upper[sk] = inf;
+      qp.P_lower.add(sk, sk, 2.0 * params_.box_penalty_l2);
+      qp.q[sk] = params_.box_penalty_l1;
+    } else {
+      qp.z_lower[b + M::kX] = box.x_min;
+      qp.z_upper[b + M::kX] = box.x_max;
+      qp.z_lower[b + M::kY] = box.y_min;
+      qp.z_upper[b + M::kY] = box.y_max;
+    }
+    qp.z_lower[b + M::kTheta] = -inf;
+    qp.z_upper[b + M::kTheta] = inf;
+    for (int j = 0; j < 4; ++j) {
+      const double centre = other[j] == M::kPsi ? psi_eq : 0.0;
+      const double half = std::max(0.0, params_.state_bounds[j] - params_.bound_tightening[j]);
+      qp.z_lower[b + other[j]] = centre - half;
+      qp.z_upper[b + other[j]] = centre + half;
+    }
+  }
+  qp.z_lower.segment(u0, kNu * N).setConstant(-params_.input_limit);
+  qp.z_upper.segment(u0, kNu * N).setConstant(params_.input_limit);
+}
+
+bool SegwayMpc::solveOnce(const M::State& x0, int n_term, MpcStepResult* out) {
+  buildQp(x0, n_term);
+  if (have_warm_) warm_.z.segment<kNx>(0) = x0;
+  const QpResult r = solver_.solve(qp_, have_warm_ ? &warm_ : nullptr);
+  out->qp_status = r.status;
+  out->qp_iterations += r.iterations;
+  if (!qpSucceeded(r.status)) return false;
+  const int N = params_.horizon;
+  const int u0 = kNx * (N + 1);
+  plan_x_.resize(N + 1);
+  plan_u_.resize(N);
+  for (int k = 0; k <= N; ++k) plan_x_[k] = r.solution.z.segment<kNx>(kNx * k);
+  for (int k = 0; k < N; ++k) plan_u_[k] = r.solution.z.segment<kNu>(u0 + kNu * k);
+  warm_ = r.solution;
+  have_warm_ = true;
+  return true;
+}
+
+MpcStepResult SegwayMpc::step(const M::State& x_measured) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const int N = params_.horizon;
+  MpcStepResult out;
+  M::State x0 = x_measured;
+  if (!have_command_) {
+    // Hold: a box of one default cell around the current position.
+    RobotCommand hold;
+    hold.waypoint = x0.head<2>();
+    hold.state_box = hold.terminal_box = {x0[0] - 0.5, x0[0] + 0.5, x0[1] - 0.5, x0[1] + 0.5};
+    setCommand(hold);
+  }
+  if (lin_x_.empty()) {
+    lin_x_.assign(N + 1, x0);
+    lin_u_.assign(N, M::Input::Zero());
+  } else {
+    // Keep theta continuous with the linearization trajectory (the model's theta is unbounded).
+    x0[M::kTheta] = lin_x_[0][M::kTheta] + wrapToPi(x0[M::kTheta] - lin_x_[0][M::kTheta]);
+  }
+  lin_x_[0] = x0;
+  out.terminal_index = n_term_;
+
+  bool ok = false;
+  for (int it = 0; it < params_.sqp_iterations; ++it) {
+    ok = solveOnce(x0, n_term_, &out);
+    if (!ok) break;
+    if (it + 1 < params_.sqp_iterations) {
+      lin_x_ = plan_x_;  // re-linearize about the new plan (full SQP iteration)
+      lin_u_ = plan_u_;
+    }
+  }
+
+  if (ok) {
+    out.status = MpcStatus::kSolved;
+    out.u = plan_u_[0];
+    plan_age_ = 0;
+    balancing_ = false;
+    // Next linearization: this plan shifted by one step (robot_models.md section 2.2).
+    for (int k = 0; k < N; ++k) lin_x_[k] = plan_x_[k + 1];
+    lin_x_[N] = plan_x_[N];
+    for (int k = 0; k + 1 < N; ++k) lin_u_[k] = plan_u_[k + 1];
+    lin_u_[N - 1] = plan_u_[N - 1];
+    shiftBlocks(&warm_.z, 0, N + 1, kNx);
+    shiftBlocks(&warm_.z, kNx * (N + 1), N, kNu);
+    shiftBlocks(&warm_.bound_lower, 0, N + 1, kNx);
+    shiftBlocks(&warm_.bound_lower, kNx * (N + 1), N, kNu);
+    shiftBlocks(&warm_.bound_upper, 0, N + 1, kNx);
+    shiftBlocks(&warm_.bound_upper, kNx * (N + 1), N, kNu);
+    shiftBlocks(&warm_.lambda, 0, N, kNx);
+    if (warm_.z.size() > kNx * (N + 1) + kNu * N) {  // soft boxes: slacks and their rows
+      const int s0 = kNx * (N + 1) + kNu * N;
+      shiftBlocks(&warm_.z, s0, N, 1);
+      shiftBlocks(&warm_.bound_lower, s0, N, 1);
+      shiftBlocks(&warm_.bound_upper, s0, N, 1);
+      shiftBlocks(&warm_.lambda, kNx * N, N, 4);
+    }
+  } else {
+    const int max_age = std::min(params_.fallback_plan_steps, N - 1);
+    if (!balancing_ && !plan_u_.empty() && plan_age_ < max_age) {
+      ++plan_age_;
+      out.status = MpcStatus::kShiftedPlan;
+      out.u = plan_u_[plan_age_];
+      // Keep linearizing about the remainder of the stored plan.
+      for (int k = 0; k <= N; ++k) lin_x_[k] = plan_x_[std::min(N, k + plan_age_ + 1)];
+      for (int k = 0; k < N; ++k) lin_u_[k] = plan_u_[std::min(N - 1, k + plan_age_ + 1)];
+    } else {
+      if (!balancing_) balance_.setHoldPoint(x0.head<2>());
+      balancing_ = true;
+      out.status = MpcStatus::kBalance;
+      out.u = balance_.compute(x0);
+      lin_x_.assign(N + 1, x0);
+      lin_u_.assign(N, M::Input::Zero());
+      have_warm_ = false;
+    }
+  }
+  u_prev_ = out.u;
+  if (params_.shrink_terminal_horizon) {
+    n_term_ = std::max(params_.min_terminal_horizon, n_term_ - 1);
+  }
+  out.solve_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return out;
+}
+
+}  // namespace dtpp

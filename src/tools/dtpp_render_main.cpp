@@ -1,0 +1,99 @@
+// dtpp_render: rviz-like pictures of a scenario and a dtpp_run trace, drawn offscreen with OSMesa
+// (no display needed). One step, a range of steps as numbered PNGs, or a contact sheet.
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "dtpp/core/error.hpp"
+#include "dtpp/render/render_job.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "Render rviz-like pictures of a scenario and a dtpp_run trace offscreen (see "
+      "docs/render.md)."};
+  dtpp::RenderJob job;
+  std::string step, range, sheet, view = "oblique", theme = "rviz", focus;
+  double yaw = 0, pitch = 0, fov = 0, distance = 0;
+  bool no_legend = false, no_labels = false, no_commitments = false, no_next = false;
+
+  app.add_option("--scenario", job.scenario_path, "scenario YAML file")->required();
+  app.add_option("--trace", job.trace_path,
+                 "trace JSONL written by dtpp_run (omit: initial state)");
+  auto* o_step = app.add_option("--step", step, "render one step T (default 0)");
+  auto* o_range = app.add_option("--range", range, "render FIRST:LAST[:STRIDE] as numbered PNGs");
+  auto* o_sheet = app.add_option("--sheet", sheet, "contact sheet of steps T1,T2,...");
+  o_step->excludes(o_range)->excludes(o_sheet);
+  o_range->excludes(o_sheet);
+  app.add_option("-o,--output", job.output,
+                 "PNG file (--step, --sheet) or directory for step_NNNN.png (--range)")
+      ->required();
+  app.add_option("--width", job.render.width, "frame width in pixels")->capture_default_str();
+  app.add_option("--height", job.render.height, "frame height in pixels")->capture_default_str();
+  app.add_option("--supersample", job.render.supersample, "anti-aliasing factor 1..4")
+      ->capture_default_str();
+  app.add_option("--view", view, "camera: oblique (rviz Orbit) or top (TopDownOrtho)")
+      ->check(CLI::IsMember({"oblique", "top"}))
+      ->capture_default_str();
+  auto* o_yaw = app.add_option(
+      "--yaw", yaw, "orbit azimuth of the eye from +x, degrees (default -77.3: from the south)");
+  auto* o_pitch =
+      app.add_option("--pitch", pitch, "orbit elevation above the ground, degrees (default 51.6)");
+  auto* o_fov = app.add_option("--fov", fov, "vertical field of view, degrees (default 45)");
+  auto* o_dist = app.add_option("--distance", distance,
+                                "eye distance (oblique) or half view height (top), metres; "
+                                "default: fit the grid");
+  auto* o_focus =
+      app.add_option("--focus", focus, "focal point X,Y[,Z] in metres (default: grid centre)");
+  app.add_option("--theme", theme, "rviz (dark) or paper (white)")->capture_default_str();
+  app.add_option("--title", job.style.title, "title text (default: t = <step>)");
+  app.add_flag("--no-legend", no_legend, "omit the legend");
+  app.add_flag("--no-labels", no_labels, "omit robot ids and goal times");
+  app.add_flag("--belief-labels", job.style.belief_labels, "print P(blocked) on uncertain cells");
+  app.add_flag("--no-commitments", no_commitments, "omit commitment lines");
+  app.add_flag("--no-next-cells", no_next, "omit planned next cells");
+  app.add_option("--columns", job.sheet_columns, "contact sheet columns (0: automatic)")
+      ->capture_default_str();
+  app.add_option("--text-scale", job.render.text_scale, "multiplies all text sizes")
+      ->capture_default_str();
+  app.add_option("--font", job.render.font_path, "TrueType font")->capture_default_str();
+  app.add_option("--bold-font", job.render.bold_font_path, "TrueType font for titles")
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    job.style.theme = dtpp::parseTheme(theme, "command line", "--theme");
+    job.style.legend = job.render.legend = !no_legend;
+    job.style.robot_labels = job.style.goal_labels = !no_labels;
+    job.style.commitments = !no_commitments;
+    job.style.next_cells = !no_next;
+    job.camera.mode = view == "top" ? dtpp::CameraMode::kTopDown : dtpp::CameraMode::kOrbit;
+    if (*o_yaw) job.camera.yaw_deg = yaw;
+    if (*o_pitch) job.camera.pitch_deg = pitch;
+    if (*o_fov) job.camera.fov_deg = fov;
+    if (*o_dist) job.camera.distance = distance;
+    if (*o_focus) job.camera.focal_point = dtpp::parsePoint(focus, "--focus");
+    if (*o_range) {
+      job.mode = dtpp::RenderMode::kRange;
+      job.steps = dtpp::parseStepRange(range, "--range");
+    } else if (*o_sheet) {
+      job.mode = dtpp::RenderMode::kSheet;
+      job.steps = dtpp::parseStepList(sheet, "--sheet");
+    } else {
+      job.mode = dtpp::RenderMode::kSingle;
+      const std::vector<dtpp::Time> steps =
+          step.empty() ? std::vector<dtpp::Time>{0} : dtpp::parseStepList(step, "--step");
+      if (steps.size() != 1)
+        throw dtpp::InputError("command line", "--step", step, "expected one step (use --sheet)");
+      job.steps = steps;
+    }
+    const dtpp::RenderJobResult result = dtpp::runRenderJob(job);
+    for (const std::string& path : result.written) std::cout << path << "\n";
+  } catch (const dtpp::InputError& e) {
+    std::cerr << "dtpp_render: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "dtpp_render: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
