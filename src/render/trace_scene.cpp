@@ -151,7 +151,7 @@ GridSceneState initialSceneState(const Scenario& scenario) {
     rv.position = cellCenter(a.start, scenario.cell_size).head<2>();
     st.robots.push_back(rv);
   }
-  for (const Task& t : scenario.tasks)
+  for (const TaskSpec& t : scenario.tasks)
     if (t.activeAt(0)) st.tasks.push_back({t.id, t.goal, t.tf});
   return st;
 }

@@ -23,7 +23,7 @@ std::vector<Row> evaluate(const dtpp::Scenario& sc, int only_task) {
   const dtpp::Momdp m = dtpp::buildGridMomdp(sc.world, sc.model);
   const dtpp::Belief prior = dtpp::priorBelief(sc.world);
   std::vector<Row> rows;
-  for (const dtpp::Task& task : sc.tasks) {
+  for (const dtpp::TaskSpec& task : sc.tasks) {
     if (only_task >= 0 && task.id != only_task) continue;
     std::vector<dtpp::StateId> starts;
     for (const auto& a : sc.agents)

@@ -13,7 +13,7 @@ namespace {
 int defaultSteps(const dtpp::Scenario& s) {
   if (s.task_generator) return 100;
   int steps = 1;
-  for (const dtpp::Task& t : s.tasks) steps = std::max(steps, t.tf);
+  for (const dtpp::TaskSpec& t : s.tasks) steps = std::max(steps, t.tf);
   return steps;
 }
 

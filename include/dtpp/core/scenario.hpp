@@ -49,11 +49,11 @@ struct Scenario {
   GridModelParams model;
   PlannerParams planner;
   std::vector<AgentSpec> agents;
-  std::vector<Task> tasks;
+  std::vector<TaskSpec> tasks;
   std::optional<TaskGeneratorSpec> task_generator;
 
   const AgentSpec* agent(AgentId id) const;
-  const Task* task(TaskId id) const;
+  const TaskSpec* task(TaskId id) const;
 };
 
 /// Loads and validates a scenario file. Throws InputError naming file, field and value.

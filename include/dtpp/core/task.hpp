@@ -9,7 +9,7 @@
 
 namespace dtpp {
 
-struct Task {
+struct TaskSpec {
   TaskId id = 0;
   std::vector<Cell> goal;       ///< Goal set G.
   Time t0 = 0;                  ///< First step at which the task exists.

@@ -10,13 +10,13 @@
 namespace dtpp {
 
 /// States of the task's goal cells.
-std::vector<StateId> goalStates(const GridWorld& world, const Task& task);
+std::vector<StateId> goalStates(const GridWorld& world, const TaskSpec& task);
 /// Product prior over the scenario's uncertain cells.
 Belief priorBelief(const GridWorld& world);
 /// SynthesisOptions from the scenario's planner section.
 SynthesisOptions synthesisOptions(const PlannerParams& planner);
 /// Policy of `task` over horizon tf - t0, with PBVI belief points reachable from `starts`.
-TaskPolicyPtr synthesizeTaskPolicy(const Momdp& m, const GridWorld& world, const Task& task,
+TaskPolicyPtr synthesizeTaskPolicy(const Momdp& m, const GridWorld& world, const TaskSpec& task,
                                    const Belief& initial, const std::vector<StateId>& starts,
                                    const SynthesisOptions& options);
 

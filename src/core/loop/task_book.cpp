@@ -11,7 +11,7 @@ namespace {
 // First generated id: above every scripted id.
 TaskId firstGeneratedId(const Scenario& s) {
   TaskId id = 0;
-  for (const Task& t : s.tasks) id = std::max(id, t.id);
+  for (const TaskSpec& t : s.tasks) id = std::max(id, t.id);
   return id + 1;
 }
 }  // namespace
@@ -29,7 +29,7 @@ void TaskBook::recordArrivals(ActiveTask& active, const std::map<AgentId, Cell>&
       active.arrived.insert(id);
 }
 
-void TaskBook::add(const Task& task, Time now, const std::map<AgentId, Cell>& cells) {
+void TaskBook::add(const TaskSpec& task, Time now, const std::map<AgentId, Cell>& cells) {
   if (!seen_.insert(task.id).second)
     throw std::invalid_argument("TaskBook: duplicate task id " + std::to_string(task.id));
   ActiveTask active{task, library_.policy(task.goal, task.horizon()), {}};
@@ -38,12 +38,12 @@ void TaskBook::add(const Task& task, Time now, const std::map<AgentId, Cell>& ce
 }
 
 void TaskBook::update(Time t, const std::map<AgentId, Cell>& cells) {
-  for (const Task& task : scenario_.tasks)
+  for (const TaskSpec& task : scenario_.tasks)
     if (task.t0 == t) add(task, t, cells);
   if (generator_) {
     int alive = 0;
     for (const auto& [id, a] : tasks_) alive += a.task.t0 <= t && t < a.task.tf;
-    for (const Task& task : generator_->generate(t, alive)) add(task, t, cells);
+    for (const TaskSpec& task : generator_->generate(t, alive)) add(task, t, cells);
   }
 }
 

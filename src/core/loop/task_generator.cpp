@@ -23,11 +23,11 @@ std::vector<Cell> TaskGenerator::goalPatch(const Cell& seed) const {
   return patch;
 }
 
-std::vector<Task> TaskGenerator::generate(Time t, int alive) {
-  std::vector<Task> out;
+std::vector<TaskSpec> TaskGenerator::generate(Time t, int alive) {
+  std::vector<TaskSpec> out;
   if (free_cells_.empty()) return out;
   for (int k = alive; k < spec_.tasks_alive; ++k) {
-    Task task;
+    TaskSpec task;
     task.id = next_id_++;
     task.t0 = t;
     task.tf = t + rng_.uniformInt(spec_.horizon_min, spec_.horizon_max);

@@ -17,7 +17,7 @@ const AgentSpec* Scenario::agent(AgentId id) const {
   return nullptr;
 }
 
-const Task* Scenario::task(TaskId id) const {
+const TaskSpec* Scenario::task(TaskId id) const {
   for (const auto& t : tasks)
     if (t.id == id) return &t;
   return nullptr;
@@ -189,9 +189,9 @@ std::vector<double> parseReward(const YamlReader& r) {
   return reward;
 }
 
-std::vector<Task> parseTasks(const YamlReader& scenario, const GridWorld& w,
+std::vector<TaskSpec> parseTasks(const YamlReader& scenario, const GridWorld& w,
                              const std::vector<AgentSpec>& agents) {
-  std::vector<Task> tasks;
+  std::vector<TaskSpec> tasks;
   if (!scenario.has("tasks")) return tasks;
   const YamlReader list = scenario.child("tasks");
   list.expectSequence();
@@ -199,7 +199,7 @@ std::vector<Task> parseTasks(const YamlReader& scenario, const GridWorld& w,
   for (size_t i = 0; i < list.size(); ++i) {
     const YamlReader t = list.item(i);
     t.expectMap({"id", "goal", "t0", "tf", "reward", "candidates"});
-    Task task;
+    TaskSpec task;
     task.id = t.child("id").asInt();
     if (!ids.insert(task.id).second) t.child("id").fail("duplicate task id");
     const YamlReader goal = t.child("goal");

@@ -4,7 +4,7 @@
 
 namespace dtpp {
 
-bool Task::isCandidate(AgentId a) const {
+bool TaskSpec::isCandidate(AgentId a) const {
   return candidates.empty() || std::find(candidates.begin(), candidates.end(), a) != candidates.end();
 }
 

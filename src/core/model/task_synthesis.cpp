@@ -2,7 +2,7 @@
 
 namespace dtpp {
 
-std::vector<StateId> goalStates(const GridWorld& world, const Task& task) {
+std::vector<StateId> goalStates(const GridWorld& world, const TaskSpec& task) {
   std::vector<StateId> goal;
   for (const Cell& c : task.goal)
     if (world.stateOf(c) >= 0) goal.push_back(world.stateOf(c));
@@ -21,7 +21,7 @@ SynthesisOptions synthesisOptions(const PlannerParams& planner) {
   return o;
 }
 
-TaskPolicyPtr synthesizeTaskPolicy(const Momdp& m, const GridWorld& world, const Task& task,
+TaskPolicyPtr synthesizeTaskPolicy(const Momdp& m, const GridWorld& world, const TaskSpec& task,
                                    const Belief& initial, const std::vector<StateId>& starts,
                                    const SynthesisOptions& options) {
   return synthesizePolicy(m, goalStates(world, task), task.horizon(), initial, starts, options);

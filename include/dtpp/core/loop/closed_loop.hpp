@@ -24,7 +24,7 @@ struct TraceRobot {
   ActionId next_action = 0;            ///< action decided at t
 };
 struct TraceTask {
-  Task task;
+  TaskSpec task;
   std::vector<AgentId> arrived;
   double expected_pure_reward = 0.0;  ///< F_k at the allocation made at t (0 if not allocated)
 };

@@ -16,7 +16,7 @@ namespace dtpp {
 
 /// A task of the set with its policy and the candidates that have arrived.
 struct ActiveTask {
-  Task task;
+  TaskSpec task;
   TaskPolicyPtr policy;
   std::set<AgentId> arrived;
 };
@@ -40,7 +40,7 @@ class TaskBook {
   std::vector<CollectedReward> advance(Time t, const std::map<AgentId, Cell>& cells);
   /// Adds an externally announced task (ROS task topic); throws std::invalid_argument for a
   /// duplicate id.
-  void add(const Task& task, Time now, const std::map<AgentId, Cell>& cells);
+  void add(const TaskSpec& task, Time now, const std::map<AgentId, Cell>& cells);
 
   /// Tasks alive at t, by id.
   const std::map<TaskId, ActiveTask>& tasks() const { return tasks_; }

@@ -19,7 +19,7 @@ class TaskGenerator {
   /// New tasks starting at t so that `alive` (tasks with t0 <= t < tf) reaches tasks_alive.
   /// Per task, in order: horizon = uniformInt(min, max); goal = free cell uniformInt(0, n - 1)
   /// in state order, then (goal_size > 1) neighbours in N, S, W, E order of the cells chosen.
-  std::vector<Task> generate(Time t, int alive);
+  std::vector<TaskSpec> generate(Time t, int alive);
 
   const TaskGeneratorSpec& spec() const { return spec_; }
 

@@ -1,0 +1,22 @@
+# ROS layer: thin node wrappers over the runtime; the only targets that link roscpp.
+dtpp_library(NAME dtpp_ros DIR src/ros DEPS dtpp_runtime ${catkin_LIBRARIES})
+target_include_directories(dtpp_ros PUBLIC ${catkin_INCLUDE_DIRS} ${CATKIN_DEVEL_PREFIX}/include)
+add_dependencies(dtpp_ros ${PROJECT_NAME}_generate_messages_cpp)
+
+foreach(node planner_node kinematic_simulator_node)
+  string(REPLACE "_node" "" main_name ${node})
+  add_executable(${node} ${PROJECT_SOURCE_DIR}/src/nodes/${main_name}_main.cpp)
+  target_link_libraries(${node} dtpp_ros)
+  install(TARGETS ${node} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endforeach()
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  add_executable(step_checker EXCLUDE_FROM_ALL ${PROJECT_SOURCE_DIR}/test/ros/step_checker.cpp)
+  target_link_libraries(step_checker dtpp_ros gtest)
+  add_dependencies(tests step_checker)
+  file(GLOB ros_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/ros/*.test)
+  foreach(t ${ros_tests})
+    add_rostest(${t} DEPENDENCIES step_checker planner_node kinematic_simulator_node)
+  endforeach()
+endif()

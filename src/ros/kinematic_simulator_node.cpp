@@ -1,0 +1,90 @@
+#include "dtpp/ros/kinematic_simulator_node.hpp"
+
+#include <dtpp/Observation.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <nav_msgs/Odometry.h>
+
+#include "dtpp/ros/conversions.hpp"
+#include "dtpp/ros/param_loader.hpp"
+
+namespace dtpp {
+
+KinematicSimulatorNode::KinematicSimulatorNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
+  const ParamLoader p(pnh);
+  scenario_ = loadScenario(p.requiredString("scenario"));
+  const int seed = p.get<int>("seed", 1);
+  step_timeout_ = p.getInRange("step_timeout", 0.0, 0.0, 3600.0);
+  world_ = std::make_unique<KinematicWorld>(scenario_, static_cast<std::uint64_t>(seed));
+  for (const AgentSpec& a : scenario_.agents) {
+    const std::string ns = "/robot_" + std::to_string(a.id);
+    observation_pub_[a.id] = nh.advertise<dtpp::Observation>(ns + "/observation", 50, true);
+    odom_pub_[a.id] = nh.advertise<nav_msgs::Odometry>(ns + "/odom", 10);
+    command_subs_.push_back(nh.subscribe(ns + "/command", 50, &KinematicSimulatorNode::onCommand, this));
+  }
+  pose_timer_ = nh.createTimer(ros::Duration(0.1), &KinematicSimulatorNode::publishPoses, this);
+  if (step_timeout_ > 0.0)
+    timeout_timer_ = nh.createTimer(ros::Duration(0.05), &KinematicSimulatorNode::checkTimeout, this);
+}
+
+void KinematicSimulatorNode::onCommand(const dtpp::RobotCommand::ConstPtr& msg) {
+  const Time before = world_->step();
+  const ActionId a = parseGridAction(msg->action);
+  if (a < 0 || msg->step != before) return;  // unknown action, or not the current step
+  if (!waiting_) {
+    waiting_ = true;
+    first_command_ = ros::WallTime::now();
+  }
+  world_->submit(msg->robot_id, msg->step, a);
+  if (world_->step() != before) publishStep(before);
+}
+
+// A robot silent for step_timeout: complete the step with it standing still.
+void KinematicSimulatorNode::checkTimeout(const ros::TimerEvent&) {
+  if (!waiting_ || (ros::WallTime::now() - first_command_).toSec() < step_timeout_) return;
+  const Time before = world_->step();
+  ROS_WARN("kinematic simulator: step %d timed out, missing robots stay in place", before);
+  world_->forceStep();
+  publishStep(before);
+}
+
+void KinematicSimulatorNode::publishStep(Time completed) {
+  waiting_ = false;
+  for (const AgentSpec& a : scenario_.agents) {
+    const auto arrival = world_->arrival(a.id, completed);
+    if (!arrival) continue;
+    dtpp::Observation m;
+    m.header.stamp = ros::Time::now();
+    m.header.frame_id = "map";
+    m.robot_id = a.id;
+    m.step = completed;
+    m.cell = ros_conv::toMsg(arrival->cell);
+    m.observation = static_cast<std::uint32_t>(arrival->observation);
+    for (int i = 0; i < scenario_.world.numUncertain(); ++i)
+      m.blocked.push_back(((arrival->observation >> i) & 1) != 0);
+    observation_pub_[a.id].publish(m);
+  }
+  publishPoses(ros::TimerEvent());
+}
+
+void KinematicSimulatorNode::publishPoses(const ros::TimerEvent&) {
+  const ros::Time now = ros::Time::now();
+  for (const auto& [id, cell] : world_->cells()) {
+    const geometry_msgs::Point p = ros_conv::cellCentre(cell, scenario_.cell_size);
+    nav_msgs::Odometry odom;
+    odom.header.stamp = now;
+    odom.header.frame_id = "map";
+    odom.child_frame_id = "robot_" + std::to_string(id) + "/base_link";
+    odom.pose.pose.position = p;
+    odom.pose.pose.orientation.w = 1.0;
+    odom_pub_[id].publish(odom);
+    geometry_msgs::TransformStamped tf;
+    tf.header = odom.header;
+    tf.child_frame_id = odom.child_frame_id;
+    tf.transform.translation.x = p.x;
+    tf.transform.translation.y = p.y;
+    tf.transform.rotation.w = 1.0;
+    tf_.sendTransform(tf);
+  }
+}
+
+}  // namespace dtpp
