@@ -31,6 +31,6 @@ add_dependencies(dtpp_comm dtpp_lcmtypes_gen)
 target_include_directories(dtpp_comm SYSTEM PUBLIC ${DTPP_LCM_GEN_DIR})
 
 # Unit tests run anywhere (memq:// and MemoryTransport); lcm_udp_test skips itself unless run
-# through test/comm/run_in_netns.sh.
+# through launch_scripts/netns_run.sh.
 dtpp_gtests(DIR test/comm LIBS dtpp_comm TIMEOUT 120)
 dtpp_bench(NAME bench_comm SOURCE bench/comm_bench.cpp LIBS dtpp_comm CLI11::CLI11)

@@ -18,7 +18,7 @@ constexpr int kMaxDrainPerPoll = 1 << 16;
 
 const char* netnsHint() {
   return " Inside a private network namespace run `ip link set lo up multicast on; ip route add "
-         "224.0.0.0/4 dev lo` (test/comm/run_in_netns.sh does this).";
+         "224.0.0.0/4 dev lo` (launch_scripts/netns_run.sh does this).";
 }
 
 void onProbe(const lcm::ReceiveBuffer*, const std::string&, bool* received) {

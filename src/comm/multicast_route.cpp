@@ -27,7 +27,7 @@ std::string dotted(std::uint32_t host_order) {
 
 std::string fixHint() {
   return " Inside a private network namespace (unshare -n) run `ip link set lo up multicast on; "
-         "ip route add 224.0.0.0/4 dev lo` (test/comm/run_in_netns.sh does this), or use "
+         "ip route add 224.0.0.0/4 dev lo` (launch_scripts/netns_run.sh does this), or use "
          "lcm_url memq:// for a single process.";
 }
 

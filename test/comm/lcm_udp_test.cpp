@@ -1,8 +1,8 @@
 // Two processes exchanging team messages over real LCM UDP multicast on loopback. Runs only in
 // a private, loopback-only network namespace with the multicast route, i.e. through
-//   test/comm/run_in_netns.sh <build>/devel/lib/dtpp/dtpp_lcm_udp_test
+//   launch_scripts/netns_run.sh <build>/devel/lib/dtpp/dtpp_lcm_udp_test
 // and skips itself anywhere else (the project never touches a real network). The last test needs
-// the namespace WITHOUT the route: test/comm/run_in_netns.sh --no-route <binary>.
+// the namespace WITHOUT the route: launch_scripts/netns_run.sh --no-route <binary>.
 
 #include <gtest/gtest.h>
 
@@ -41,7 +41,7 @@ bool multicastNamespaceReady(std::string* why) {
   do {                                                                                   \
     std::string why;                                                                     \
     if (!multicastNamespaceReady(&why)) {                                                \
-      GTEST_SKIP() << why << " => run: test/comm/run_in_netns.sh <path to this binary>"; \
+      GTEST_SKIP() << why << " => run: launch_scripts/netns_run.sh <path to this binary>"; \
     }                                                                                    \
   } while (0)
 
@@ -315,13 +315,13 @@ TEST(LcmUdp, QueueCapacityDecidesWhatSurvivesABurst) {
   }
 }
 
-// Inside a private namespace without the multicast route (run_in_netns.sh --no-route), the
+// Inside a private namespace without the multicast route (netns_run.sh --no-route), the
 // transport throws a TransportError that says how to fix it, at once instead of hanging.
 TEST(LcmUdp, FailsFastWithoutMulticastRoute) {
   std::string why;
   if (!onlyLoopbackNamespace() || multicastNamespaceReady(&why)) {
     GTEST_SKIP() << "needs a private network namespace without the multicast route. Run: "
-                    "test/comm/run_in_netns.sh --no-route <path to this binary>";
+                    "launch_scripts/netns_run.sh --no-route <path to this binary>";
   }
   for (const bool check_route : {true, false}) {
     LcmTransportOptions o;
