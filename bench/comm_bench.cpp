@@ -2,7 +2,7 @@
 // loopback between two processes (median, p99), the in-process cost of the transport pipeline
 // (encode + decode + checks), and the wire sizes of typical max-sum batches for 2, 4 and 8
 // robots. Must run inside a private network namespace:
-//   test/comm/run_in_netns.sh <build>/devel/lib/dtpp/bench_comm [--round-trips N]
+//   launch_scripts/netns_run.sh <build>/devel/lib/dtpp/bench_comm [--round-trips N]
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -202,7 +202,7 @@ Percentiles roundTrips(LcmTransport& t, Msg msg, int n, int* lost) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"dtpp LCM transport benchmark (run inside test/comm/run_in_netns.sh)"};
+  CLI::App app{"dtpp LCM transport benchmark (run inside launch_scripts/netns_run.sh)"};
   int n = 5000;
   std::string url = "udpm://239.255.76.67:7690?ttl=0";
   app.add_option("--round-trips", n, "measured round trips per message type")
@@ -216,7 +216,7 @@ int main(int argc, char** argv) {
   if (!onlyLoopbackNamespace() || !checkMulticastRoute(parseLcmUrl(url).group_host_order).ok) {
     std::fprintf(stderr,
                  "bench_comm: round trips need a private loopback-only network namespace with "
-                 "the multicast route; run: test/comm/run_in_netns.sh %s\n",
+                 "the multicast route; run: launch_scripts/netns_run.sh %s\n",
                  argv[0]);
     return 2;
   }
