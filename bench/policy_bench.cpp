@@ -78,9 +78,10 @@ void benchMomdp(const std::vector<std::string>& rows, Cell start, Cell goal_cell
   const std::vector<double> b(prior.data(), prior.data() + prior.size());
   std::pair<double, double> ex;
   const double ms = timeMs([&] { ex = tree.value(horizon, s0, b); });
-  std::printf("  exact belief tree: V_G=%.6f V_J=%.6f (%.0f ms, %zu nodes); gap V_G %.2e, V_J %.2e\n",
-              ex.first, ex.second, ms, tree.memoSize(), ex.first - v.reach_probability,
-              ex.second - v.value_cost);
+  std::printf(
+      "  exact belief tree: V_G=%.6f V_J=%.6f (%.0f ms, %zu nodes); gap V_G %.2e, V_J %.2e\n",
+      ex.first, ex.second, ms, tree.memoSize(), ex.first - v.reach_probability,
+      ex.second - v.value_cost);
 }
 
 }  // namespace

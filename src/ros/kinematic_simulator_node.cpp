@@ -19,11 +19,13 @@ KinematicSimulatorNode::KinematicSimulatorNode(ros::NodeHandle& nh, ros::NodeHan
     const std::string ns = "/robot_" + std::to_string(a.id);
     observation_pub_[a.id] = nh.advertise<dtpp::Observation>(ns + "/observation", 50, true);
     odom_pub_[a.id] = nh.advertise<nav_msgs::Odometry>(ns + "/odom", 10);
-    command_subs_.push_back(nh.subscribe(ns + "/command", 50, &KinematicSimulatorNode::onCommand, this));
+    command_subs_.push_back(
+        nh.subscribe(ns + "/command", 50, &KinematicSimulatorNode::onCommand, this));
   }
   pose_timer_ = nh.createTimer(ros::Duration(0.1), &KinematicSimulatorNode::publishPoses, this);
   if (step_timeout_ > 0.0)
-    timeout_timer_ = nh.createTimer(ros::Duration(0.05), &KinematicSimulatorNode::checkTimeout, this);
+    timeout_timer_ =
+        nh.createTimer(ros::Duration(0.05), &KinematicSimulatorNode::checkTimeout, this);
 }
 
 void KinematicSimulatorNode::onCommand(const dtpp::RobotCommand::ConstPtr& msg) {

@@ -21,7 +21,8 @@ void RosRobotLink::command(Time t, const Cell& from, ActionId action, const Cell
 void RosRobotLink::onObservation(const dtpp::Observation::ConstPtr& msg) {
   if (msg->robot_id != id_) return;
   std::lock_guard<std::mutex> lock(mutex_);
-  arrivals_[msg->step] = {msg->step, ros_conv::fromMsg(msg->cell), static_cast<ObsId>(msg->observation)};
+  arrivals_[msg->step] = {msg->step, ros_conv::fromMsg(msg->cell),
+                          static_cast<ObsId>(msg->observation)};
   while (arrivals_.size() > 16) arrivals_.erase(arrivals_.begin());
 }
 

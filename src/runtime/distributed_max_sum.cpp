@@ -57,11 +57,13 @@ AllocationResult runDistributedMaxSum(const FactorGraph& graph, AgentId self,
   const MaxSumSolver validate(params);  // throws for bad parameters like the in-process solver
   (void)validate;
   const int me = graph.agentIndex(self);
-  if (me < 0) throw std::invalid_argument("runDistributedMaxSum: robot is not an agent of the graph");
+  if (me < 0)
+    throw std::invalid_argument("runDistributedMaxSum: robot is not an agent of the graph");
   VariableNode variable = graph.makeVariableNode(me, params.damping, params.tie_break);
   std::map<TaskId, FactorNode> factors;  // hosted, by task id
   for (int k = 0; k < graph.numTasks(); ++k)
-    if (factorHost(graph, k) == self) factors.emplace(graph.taskId(k), graph.makeFactorNode(k, params.damping));
+    if (factorHost(graph, k) == self)
+      factors.emplace(graph.taskId(k), graph.makeFactorNode(k, params.damping));
 
   Bookkeeping book(graph, params.anytime);
   AllocationResult result;

@@ -32,14 +32,16 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 1;
   bool no_local = false, quiet = false;
   app.add_option("--scenario", scenario_path, "scenario YAML file")->required();
-  app.add_option("--steps", steps, "steps to run (default: the last tf, or 100 with a task generator)")
+  app.add_option("--steps", steps,
+                 "steps to run (default: the last tf, or 100 with a task generator)")
       ->check(CLI::Range(0, 1000000));
   app.add_option("--seed", seed, "seed of the world (flips, observations) and generated tasks");
   app.add_option("--trace", trace_path, "write the trace (JSON Lines) to this file");
   app.add_option("--summary", summary_path, "write the summary (JSON) to this file");
   app.add_option("--allocator", allocator, "maxsum, bounded, exact or greedy")
       ->check(CLI::IsMember({"maxsum", "bounded", "exact", "greedy"}));
-  app.add_flag("--no-local-resolution", no_local, "robots follow their policies; collisions possible");
+  app.add_flag("--no-local-resolution", no_local,
+               "robots follow their policies; collisions possible");
   app.add_flag("--quiet", quiet, "print nothing but errors");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -65,10 +67,9 @@ int main(int argc, char** argv) {
     if (!summary_path.empty()) openOutput(summary_path, "--summary") << js.dump(2) << "\n";
     if (!quiet)
       std::cout << "steps " << summary.steps << "  reward " << summary.collected_reward << "  cost "
-                << summary.total_cost << "  pure reward " << summary.pure_reward
-                << "  collisions " << summary.vertex_collisions << " vertex, "
-                << summary.swap_collisions << " swap  tasks " << summary.tasks_paid << "/"
-                << summary.tasks_seen << " paid\n";
+                << summary.total_cost << "  pure reward " << summary.pure_reward << "  collisions "
+                << summary.vertex_collisions << " vertex, " << summary.swap_collisions
+                << " swap  tasks " << summary.tasks_paid << "/" << summary.tasks_seen << " paid\n";
   } catch (const dtpp::InputError& e) {
     std::cerr << "dtpp_run: " << e.what() << "\n";
     return 2;

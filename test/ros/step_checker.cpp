@@ -60,9 +60,11 @@ TEST(DecentralizedTeam, ReproducesTheOfflineLoop) {
       const dtpp::StepRecord& got = g_records.at({r.t, robot.id});
       EXPECT_EQ(got.cell.x, robot.cell.x) << "t=" << r.t << " robot " << robot.id;
       EXPECT_EQ(got.cell.y, robot.cell.y) << "t=" << r.t << " robot " << robot.id;
-      EXPECT_EQ(got.committed, robot.commitment.has_value()) << "t=" << r.t << " robot " << robot.id;
+      EXPECT_EQ(got.committed, robot.commitment.has_value())
+          << "t=" << r.t << " robot " << robot.id;
       if (robot.commitment) EXPECT_EQ(got.commitment, *robot.commitment) << "t=" << r.t;
-      EXPECT_EQ(got.action, dtpp::gridActionName(robot.next_action)) << "t=" << r.t << " robot " << robot.id;
+      EXPECT_EQ(got.action, dtpp::gridActionName(robot.next_action))
+          << "t=" << r.t << " robot " << robot.id;
       EXPECT_EQ(got.expected_pure_reward, r.expected_pure_reward) << "t=" << r.t;
       EXPECT_TRUE(got.digests_agree) << "t=" << r.t << " robot " << robot.id;
       ++compared;

@@ -24,7 +24,8 @@ void expectSameAsSolver(const AllocationProblem& problem, const MaxSumParams& pa
     threads.emplace_back([&, id] {
       int round = 0;
       const AllocationResult r = runDistributedMaxSum(
-          graph, id, params, [&](const MaxSumRound& mine) { return rv.exchange(round++, id, mine); });
+          graph, id, params,
+          [&](const MaxSumRound& mine) { return rv.exchange(round++, id, mine); });
       std::lock_guard<std::mutex> lock(m);
       results[id] = r;
     });
@@ -56,8 +57,7 @@ TEST(DistributedMaxSum, ReproducesTheSolverOnRandomProblems) {
 TEST(DistributedMaxSum, FactorsAreHostedByTheirLowestIdCandidate) {
   AllocationProblem problem;
   problem.agents = {3, 5, 9};
-  problem.tasks = {{1, {0, 10}, {}, {{5, 0.5, -1.0}, {9, 0.9, -2.0}}},
-                   {2, {0, 10}, {}, {}}};
+  problem.tasks = {{1, {0, 10}, {}, {{5, 0.5, -1.0}, {9, 0.9, -2.0}}}, {2, {0, 10}, {}, {}}};
   const FactorGraph graph(problem);
   EXPECT_EQ(factorHost(graph, graph.taskIndex(1)), 5);
   EXPECT_EQ(factorHost(graph, graph.taskIndex(2)), std::nullopt);

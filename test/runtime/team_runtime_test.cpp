@@ -73,7 +73,8 @@ Decisions runDecentralized(const Models& m, std::uint64_t seed, int steps, doubl
         ClosedLoopOptions opt;
         opt.seed = seed;
         opt.planner = plannerOptions(m.scenario.planner);
-        PlannerRuntime runtime(m.scenario, m.planning, m.execution, library, id, transport, link, opt);
+        PlannerRuntime runtime(m.scenario, m.planning, m.execution, library, id, transport, link,
+                               opt);
         runtime.run(steps, [&](const RuntimeStepRecord& r) {
           std::lock_guard<std::mutex> lock(mutex);
           out[{r.t, r.robot}] = r;

@@ -23,6 +23,7 @@ double expectedPureReward(const std::vector<double>& reward, const std::vector<d
 /// sum_n P(n) (r_{n+1} - r_n) for an arrival distribution P of the other agents: the expected
 /// reward difference one more arrival makes (the local resolution's delta R).
 double marginalArrivalReward(const std::vector<double>& reward,
-                             const std::vector<double>& others_distribution, int certain_arrivals = 0);
+                             const std::vector<double>& others_distribution,
+                             int certain_arrivals = 0);
 
 }  // namespace dtpp

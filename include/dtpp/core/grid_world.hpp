@@ -112,7 +112,9 @@ class GridWorld {
   std::vector<bool> truth_;
 };
 
-inline bool envBlocked(EnvId e, int i) { return ((e >> i) & 1) != 0; }
+inline bool envBlocked(EnvId e, int i) {
+  return ((e >> i) & 1) != 0;
+}
 
 /// Whether a robot in `from` executing `a` in environment `e` ends in the target cell when the move
 /// does not fail: false for walls, obstacles, the border and blocked uncertain cells.

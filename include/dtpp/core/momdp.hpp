@@ -26,8 +26,7 @@ class Momdp {
   /// Creates a model with every distribution empty; fill it with the setters, then call
   /// finalize(). `idle` is the paper's IDLE action: it keeps the state and costs nothing.
   Momdp(int num_states, int num_envs, int num_actions, int num_observations, ActionId idle,
-        bool env_transition_depends_on_action = false,
-        bool observation_depends_on_action = false);
+        bool env_transition_depends_on_action = false, bool observation_depends_on_action = false);
 
   int numStates() const { return num_states_; }
   int numEnvs() const { return num_envs_; }
@@ -61,7 +60,9 @@ class Momdp {
   /// O(s', e', a, o) looked up in the sparse list (0 when absent).
   double observationProbability(StateId s_next, EnvId e_next, ActionId a, ObsId o) const;
   /// J(s, a, s', o).
-  double cost(StateId s, ActionId a, StateId s_next, ObsId o) const { return cost_(s, a, s_next, o); }
+  double cost(StateId s, ActionId a, StateId s_next, ObsId o) const {
+    return cost_(s, a, s_next, o);
+  }
   /// E[J | s, a, e] over s' ~ T_s, e' ~ T_e, o ~ O. Available after finalize().
   double expectedCost(StateId s, ActionId a, EnvId e) const {
     return expected_cost_[(static_cast<size_t>(s) * num_actions_ + a) * num_envs_ + e];

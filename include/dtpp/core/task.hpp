@@ -11,10 +11,10 @@ namespace dtpp {
 
 struct TaskSpec {
   TaskId id = 0;
-  std::vector<Cell> goal;       ///< Goal set G.
-  Time t0 = 0;                  ///< First step at which the task exists.
-  Time tf = 0;                  ///< Deadline: the reward is collected at tf.
-  std::vector<double> reward;   ///< [r_0, r_1, ...]: reward for 0, 1, ... arrivals.
+  std::vector<Cell> goal;           ///< Goal set G.
+  Time t0 = 0;                      ///< First step at which the task exists.
+  Time tf = 0;                      ///< Deadline: the reward is collected at tf.
+  std::vector<double> reward;       ///< [r_0, r_1, ...]: reward for 0, 1, ... arrivals.
   std::vector<AgentId> candidates;  ///< Candidate set J; empty means every agent.
 
   /// Horizon of the task's policy: tf - t0 actions.

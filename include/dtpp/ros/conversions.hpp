@@ -19,7 +19,9 @@ inline dtpp::GridCell toMsg(const Cell& c) {
   m.y = c.y;
   return m;
 }
-inline Cell fromMsg(const dtpp::GridCell& m) { return {m.x, m.y}; }
+inline Cell fromMsg(const dtpp::GridCell& m) {
+  return {m.x, m.y};
+}
 
 inline geometry_msgs::Point cellCentre(const Cell& c, double size) {
   geometry_msgs::Point p;

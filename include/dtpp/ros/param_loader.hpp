@@ -34,7 +34,8 @@ class ParamLoader {
   double getInRange(const std::string& name, double fallback, double lo, double hi) const {
     const double v = get<double>(name, fallback);
     if (!(v >= lo && v <= hi))
-      fail(name, std::to_string(v), "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+      fail(name, std::to_string(v),
+           "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
     return v;
   }
   [[noreturn]] void fail(const std::string& name, const std::string& value,

@@ -37,7 +37,8 @@ double marginalArrivalReward(const std::vector<double>& reward,
   double total = 0.0;
   for (size_t n = 0; n < others_distribution.size(); ++n) {
     const int k = static_cast<int>(n) + certain_arrivals;
-    total += others_distribution[n] * (rewardForArrivals(reward, k + 1) - rewardForArrivals(reward, k));
+    total +=
+        others_distribution[n] * (rewardForArrivals(reward, k + 1) - rewardForArrivals(reward, k));
   }
   return total;
 }

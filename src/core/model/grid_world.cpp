@@ -19,11 +19,16 @@ ActionId parseGridAction(const std::string& name) {
 
 Cell actionTarget(const Cell& from, ActionId a) {
   switch (a) {
-    case grid_action::kNorth: return {from.x, from.y + 1};
-    case grid_action::kSouth: return {from.x, from.y - 1};
-    case grid_action::kWest: return {from.x - 1, from.y};
-    case grid_action::kEast: return {from.x + 1, from.y};
-    default: return from;
+    case grid_action::kNorth:
+      return {from.x, from.y + 1};
+    case grid_action::kSouth:
+      return {from.x, from.y - 1};
+    case grid_action::kWest:
+      return {from.x - 1, from.y};
+    case grid_action::kEast:
+      return {from.x + 1, from.y};
+    default:
+      return from;
   }
 }
 

@@ -106,8 +106,7 @@ void Momdp::finalize() {
         for (const Outcome& sn : stateTransition(s, a, e))
           for (const Outcome& en : envTransition(s, e, a))
             for (const Outcome& o : observation(sn.index, en.index, a))
-              c += sn.probability * en.probability * o.probability *
-                   cost_(s, a, sn.index, o.index);
+              c += sn.probability * en.probability * o.probability * cost_(s, a, sn.index, o.index);
         expected_cost_[(static_cast<size_t>(s) * num_actions_ + a) * num_envs_ + e] = c;
       }
   finalized_ = true;

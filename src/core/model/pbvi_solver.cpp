@@ -74,8 +74,8 @@ AlphaSet constantSet(int ne, double reach, ActionId a) {
 
 // Model pieces reused across all backups of one solve.
 struct ModelCache {
-  std::vector<Eigen::MatrixXd> env;  // T_e(s, e, a, e') per (s, a) (or per s)
-  std::vector<Eigen::MatrixXd> obs;  // O(s', e', a, o) as E x O per (s', a) (or per s')
+  std::vector<Eigen::MatrixXd> env;   // T_e(s, e, a, e') per (s, a) (or per s)
+  std::vector<Eigen::MatrixXd> obs;   // O(s', e', a, o) as E x O per (s', a) (or per s')
   std::vector<Eigen::VectorXd> cost;  // E[J | s, a, e] per (s, a)
   std::vector<std::vector<std::pair<StateId, Eigen::VectorXd>>> next;  // (s', T_s(s,a,.,s'))
 };
@@ -189,7 +189,8 @@ class Backup {
           [&](int x) { return value[x].col(b).dot(bel); });
       bool duplicate = false;
       for (size_t k = 0; k < out_r.size() && !duplicate; ++k)
-        duplicate = set.action[k] == a && out_r[k] == reach[a].col(b) && out_v[k] == value[a].col(b);
+        duplicate =
+            set.action[k] == a && out_r[k] == reach[a].col(b) && out_v[k] == value[a].col(b);
       if (duplicate) continue;
       out_r.push_back(reach[a].col(b));
       out_v.push_back(value[a].col(b));
@@ -224,9 +225,8 @@ TaskPolicyPtr synthesizeMomdpPolicy(const Momdp& m, const std::vector<StateId>& 
       std::make_shared<AlphaVectorPolicy>(horizon, ns, goalMask(m, goal), options.reach_tolerance);
   for (StateId s = 0; s < ns; ++s)
     policy->at(0, s) = constantSet(ne, policy->isGoal(s) ? 1.0 : 0.0, m.idleAction());
-  const Eigen::MatrixXd points =
-      detail::collectBeliefPoints(m, initial, start_states, horizon, options.max_belief_points,
-                                  options.belief_merge_distance);
+  const Eigen::MatrixXd points = detail::collectBeliefPoints(
+      m, initial, start_states, horizon, options.max_belief_points, options.belief_merge_distance);
   const ModelCache cache = buildCache(m);
   const Backup backup(m, cache, points, options.reach_tolerance);
   std::vector<bool> goal_mask(ns);

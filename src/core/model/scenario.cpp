@@ -52,11 +52,21 @@ GridWorld parseGrid(const YamlReader& scenario) {
     for (int x = 0; x < width; ++x) {
       const size_t i = static_cast<size_t>(y) * width + x;
       switch (text[x]) {
-        case '.': kinds[i] = CellKind::kFree; break;
-        case '#': kinds[i] = CellKind::kObstacle; break;
-        case 'u': kinds[i] = CellKind::kUncertain; break;
-        case 'U': kinds[i] = CellKind::kUncertain; blocked[i] = true; break;
-        default: row.fail(std::string("unknown cell character '") + text[x] + "' (use . # u U)");
+        case '.':
+          kinds[i] = CellKind::kFree;
+          break;
+        case '#':
+          kinds[i] = CellKind::kObstacle;
+          break;
+        case 'u':
+          kinds[i] = CellKind::kUncertain;
+          break;
+        case 'U':
+          kinds[i] = CellKind::kUncertain;
+          blocked[i] = true;
+          break;
+        default:
+          row.fail(std::string("unknown cell character '") + text[x] + "' (use . # u U)");
       }
     }
   }
@@ -138,8 +148,9 @@ PlannerParams parsePlanner(const YamlReader& scenario) {
 
 Cell parseFreeCell(const YamlReader& r, const GridWorld& w, bool allow_uncertain) {
   const Cell c = r.asCell();
-  if (!w.inside(c)) r.fail("cell is outside the " + std::to_string(w.width()) + "x" +
-                           std::to_string(w.height()) + " grid");
+  if (!w.inside(c))
+    r.fail("cell is outside the " + std::to_string(w.width()) + "x" + std::to_string(w.height()) +
+           " grid");
   if (w.kind(c) == CellKind::kObstacle) r.fail("cell is a known obstacle");
   if (!allow_uncertain && w.kind(c) == CellKind::kUncertain) r.fail("cell is an uncertain cell");
   return c;
@@ -190,7 +201,7 @@ std::vector<double> parseReward(const YamlReader& r) {
 }
 
 std::vector<TaskSpec> parseTasks(const YamlReader& scenario, const GridWorld& w,
-                             const std::vector<AgentSpec>& agents) {
+                                 const std::vector<AgentSpec>& agents) {
   std::vector<TaskSpec> tasks;
   if (!scenario.has("tasks")) return tasks;
   const YamlReader list = scenario.child("tasks");
@@ -214,7 +225,8 @@ std::vector<TaskSpec> parseTasks(const YamlReader& scenario, const GridWorld& w,
     task.t0 = t.getInt("t0", 0);
     if (task.t0 < 0) t.child("t0").fail("must be >= 0");
     task.tf = t.child("tf").asInt();
-    if (task.tf <= task.t0) t.child("tf").fail("must be greater than t0 (" + std::to_string(task.t0) + ")");
+    if (task.tf <= task.t0)
+      t.child("tf").fail("must be greater than t0 (" + std::to_string(task.t0) + ")");
     task.reward = parseReward(t.child("reward"));
     if (t.has("candidates")) task.candidates = parseCandidates(t.child("candidates"), agents);
     tasks.push_back(task);
@@ -227,7 +239,8 @@ TaskGeneratorSpec parseGenerator(const YamlReader& g, const std::vector<AgentSpe
   g.expectMap({"tasks_alive", "horizon", "reward", "candidates", "seed", "goal_size"});
   TaskGeneratorSpec spec;
   spec.tasks_alive = g.getInt("tasks_alive", spec.tasks_alive);
-  if (spec.tasks_alive < 1 || spec.tasks_alive > 64) g.child("tasks_alive").fail("must be in [1, 64]");
+  if (spec.tasks_alive < 1 || spec.tasks_alive > 64)
+    g.child("tasks_alive").fail("must be in [1, 64]");
   if (g.has("horizon")) {
     const YamlReader h = g.child("horizon");
     const std::vector<int> range = h.asInts();
@@ -258,8 +271,8 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source_n
     throw InputError(source_name, "(document)", "", std::string("not valid YAML: ") + e.what());
   }
   const YamlReader r(root, source_name, "");
-  r.expectMap({"name", "description", "cell_size", "grid", "uncertain", "model", "planner", "agents",
-               "tasks", "task_generator"});
+  r.expectMap({"name", "description", "cell_size", "grid", "uncertain", "model", "planner",
+               "agents", "tasks", "task_generator"});
   Scenario s;
   s.source_file = source_name;
   s.name = r.getString("name", source_name);
@@ -274,7 +287,8 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source_n
   s.planner = parsePlanner(r);
   s.agents = parseAgents(r, s.world);
   s.tasks = parseTasks(r, s.world, s.agents);
-  if (r.has("task_generator")) s.task_generator = parseGenerator(r.child("task_generator"), s.agents);
+  if (r.has("task_generator"))
+    s.task_generator = parseGenerator(r.child("task_generator"), s.agents);
   return s;
 }
 

@@ -5,7 +5,8 @@
 namespace dtpp {
 
 bool TaskSpec::isCandidate(AgentId a) const {
-  return candidates.empty() || std::find(candidates.begin(), candidates.end(), a) != candidates.end();
+  return candidates.empty() ||
+         std::find(candidates.begin(), candidates.end(), a) != candidates.end();
 }
 
 }  // namespace dtpp

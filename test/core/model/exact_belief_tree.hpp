@@ -50,7 +50,8 @@ class ExactBeliefTree {
     }
   };
 
-  std::pair<double, double> actionValue(int h, StateId s, ActionId a, const std::vector<double>& b) {
+  std::pair<double, double> actionValue(int h, StateId s, ActionId a,
+                                        const std::vector<double>& b) {
     const int ne = m_.numEnvs(), no = m_.numObservations();
     // Joint weight of (s', e', o) under b.
     std::map<StateId, std::vector<double>> joint;  // s' -> [e' * no + o]

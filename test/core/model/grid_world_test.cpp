@@ -19,7 +19,7 @@ TEST(GridWorld, RowsAreTopFirstAndYCountsFromTheBottom) {
   const GridWorld w = test::gridFromRows({"#..", "..u"});
   EXPECT_EQ(w.width(), 3);
   EXPECT_EQ(w.height(), 2);
-  EXPECT_EQ(w.kind({0, 1}), CellKind::kObstacle);  // top-left
+  EXPECT_EQ(w.kind({0, 1}), CellKind::kObstacle);   // top-left
   EXPECT_EQ(w.kind({2, 0}), CellKind::kUncertain);  // bottom-right
   EXPECT_EQ(w.numStates(), 5);
   EXPECT_EQ(w.stateOf({0, 1}), -1);
@@ -42,8 +42,10 @@ TEST(GridWorld, MovesIntoWallsObstaclesBorderAndBlockedCellsStay) {
   // Into the uncertain cell: free -> 0.9 moves, blocked -> stays.
   const StateId target = w.stateOf({2, 1});
   EXPECT_NEAR(prob(m.stateTransition(bottom_right, grid_action::kNorth, 0), target), 0.9, 1e-15);
-  EXPECT_NEAR(prob(m.stateTransition(bottom_right, grid_action::kNorth, 0), bottom_right), 0.1, 1e-15);
-  EXPECT_DOUBLE_EQ(prob(m.stateTransition(bottom_right, grid_action::kNorth, 1), bottom_right), 1.0);
+  EXPECT_NEAR(prob(m.stateTransition(bottom_right, grid_action::kNorth, 0), bottom_right), 0.1,
+              1e-15);
+  EXPECT_DOUBLE_EQ(prob(m.stateTransition(bottom_right, grid_action::kNorth, 1), bottom_right),
+                   1.0);
   // IDLE stays and costs nothing; moves cost one.
   EXPECT_DOUBLE_EQ(prob(m.stateTransition(bottom_right, grid_action::kIdle, 0), bottom_right), 1.0);
   EXPECT_DOUBLE_EQ(m.expectedCost(bottom_right, grid_action::kIdle, 0), 0.0);
@@ -94,7 +96,8 @@ TEST(GridWorld, TooManyUncertainCellsIsAnError) {
 }
 
 TEST(GridWorld, ActionNamesRoundTrip) {
-  for (ActionId a = 0; a < grid_action::kCount; ++a) EXPECT_EQ(parseGridAction(gridActionName(a)), a);
+  for (ActionId a = 0; a < grid_action::kCount; ++a)
+    EXPECT_EQ(parseGridAction(gridActionName(a)), a);
   EXPECT_EQ(parseGridAction("X"), -1);
 }
 

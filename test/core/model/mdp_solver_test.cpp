@@ -73,8 +73,8 @@ struct RandomMdp {
   }
 };
 
-std::pair<double, double> evaluatePolicy(const Momdp& m, const std::vector<int>& pol, int H,
-                                         int h, StateId s) {
+std::pair<double, double> evaluatePolicy(const Momdp& m, const std::vector<int>& pol, int H, int h,
+                                         StateId s) {
   if (s == 0) return {1.0, 0.0};
   if (h == 0) return {0.0, 0.0};
   const ActionId a = pol[(h - 1) * 4 + s];
@@ -101,13 +101,19 @@ TEST(MdpSolver, MatchesEnumerationOfAllPolicies) {
       for (int code = 0; code < std::pow(3, free_entries); ++code) {
         int c = code;
         for (int h = 0; h < H; ++h)
-          for (StateId s = 1; s < 4; ++s) { pol[h * 4 + s] = c % 3; c /= 3; }
+          for (StateId s = 1; s < 4; ++s) {
+            pol[h * 4 + s] = c % 3;
+            c /= 3;
+          }
         all.push_back(evaluatePolicy(r.m, pol, H, H, s0));
         best_g = std::max(best_g, all.back().first);
       }
       bool first = true;
       for (const auto& [g, j] : all)
-        if (g >= best_g - 1e-9 && (first || j > best_j)) { best_j = j; first = false; }
+        if (g >= best_g - 1e-9 && (first || j > best_j)) {
+          best_j = j;
+          first = false;
+        }
       const PolicyValue v = policy->evaluate(H, s0, Belief::Ones(1));
       EXPECT_NEAR(v.reach_probability, best_g, 1e-12) << "trial " << trial << " s0 " << s0;
       EXPECT_NEAR(v.value_cost, best_j, 1e-9) << "trial " << trial << " s0 " << s0;
@@ -136,7 +142,10 @@ TEST(MdpSolver, MonteCarloRolloutsMatchTheValues) {
       c += m.cost(s, a, s, 0);
       double x = u(rng);
       for (const Outcome& o : m.stateTransition(s, a, 0))
-        if ((x -= o.probability) <= 0.0) { s = o.index; break; }
+        if ((x -= o.probability) <= 0.0) {
+          s = o.index;
+          break;
+        }
       hit = s == goal;
     }
     reached += hit;

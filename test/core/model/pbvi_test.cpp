@@ -9,7 +9,9 @@
 namespace dtpp {
 namespace {
 
-std::vector<double> asVector(const Belief& b) { return {b.data(), b.data() + b.size()}; }
+std::vector<double> asVector(const Belief& b) {
+  return {b.data(), b.data() + b.size()};
+}
 
 struct Instance {
   GridWorld world;
@@ -24,15 +26,19 @@ struct Instance {
 };
 
 // One uncertain cell on the short way, a long detour around.
-Instance oneCell() { return Instance({".....", ".#u#.", "....."}, {2, 2}, 6); }
+Instance oneCell() {
+  return Instance({".....", ".#u#.", "....."}, {2, 2}, 6);
+}
 // Two uncertain cells guarding two short ways.
-Instance twoCells(int h = 8) { return Instance({"..#...", "u.#.u.", "......"}, {5, 2}, h, 0.4); }
+Instance twoCells(int h = 8) {
+  return Instance({"..#...", "u.#.u.", "......"}, {5, 2}, h, 0.4);
+}
 
 void expectExactAtAllStarts(const Instance& in, int max_points, double tol) {
   SynthesisOptions opt;
   opt.max_belief_points = max_points;
-  const Belief prior = productBelief(std::vector<double>(in.world.numUncertain(),
-                                                          in.world.priorBlocked(0)));
+  const Belief prior =
+      productBelief(std::vector<double>(in.world.numUncertain(), in.world.priorBlocked(0)));
   test::ExactBeliefTree exact(in.model, goalMask(in.model, {in.goal}));
   for (StateId s = 0; s < in.model.numStates(); ++s) {
     const auto policy = synthesizeMomdpPolicy(in.model, {in.goal}, in.horizon, prior, {s}, opt);
@@ -43,8 +49,12 @@ void expectExactAtAllStarts(const Instance& in, int max_points, double tol) {
   }
 }
 
-TEST(Pbvi, ExactWithEnoughBeliefPointsOneCell) { expectExactAtAllStarts(oneCell(), 5000, 1e-9); }
-TEST(Pbvi, ExactWithEnoughBeliefPointsTwoCells) { expectExactAtAllStarts(twoCells(6), 5000, 1e-9); }
+TEST(Pbvi, ExactWithEnoughBeliefPointsOneCell) {
+  expectExactAtAllStarts(oneCell(), 5000, 1e-9);
+}
+TEST(Pbvi, ExactWithEnoughBeliefPointsTwoCells) {
+  expectExactAtAllStarts(twoCells(6), 5000, 1e-9);
+}
 TEST(Pbvi, CloseToExactWithTheDefaultPointBudget) {
   expectExactAtAllStarts(twoCells(), SynthesisOptions{}.max_belief_points, 0.02);
 }
@@ -135,7 +145,8 @@ TEST(Pbvi, ValuesStayInRangeAtRandomBeliefs) {
 // Knowing the shortcut is free raises the reach probability and lowers the cost.
 TEST(Pbvi, InformationHelps) {
   const Instance in = oneCell();
-  const auto policy = synthesizeMomdpPolicy(in.model, {in.goal}, in.horizon, productBelief({0.5}), {});
+  const auto policy =
+      synthesizeMomdpPolicy(in.model, {in.goal}, in.horizon, productBelief({0.5}), {});
   const StateId s = in.world.stateOf({2, 0});
   const PolicyValue free = policy->evaluate(in.horizon, s, productBelief({0.0}));
   const PolicyValue unsure = policy->evaluate(in.horizon, s, productBelief({0.5}));
