@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <random>
 #include <string>
 #include <vector>
@@ -14,7 +15,6 @@
 #include "dtpp/core/synthesis.hpp"
 
 using namespace dtpp;
-using Clock = std::chrono::steady_clock;
 
 namespace {
 
@@ -23,11 +23,18 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
+double threadCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+// Thread CPU time of f in ms: stable on a shared machine, unlike wall time.
 template <typename F>
 double timeMs(F&& f) {
-  const auto t0 = Clock::now();
+  const double t0 = threadCpuMs();
   f();
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  return threadCpuMs() - t0;
 }
 
 GridWorld randomGrid(int w, int h, double obstacle_density, std::uint64_t seed) {
@@ -52,7 +59,7 @@ void benchMdp(int reps) {
       auto p = synthesizeMdpPolicy(m, {goal}, 100);
       reach = p->evaluate(100, w.stateOf({0, 0}), Belief::Ones(1)).reach_probability;
     }));
-  std::printf("MDP 64x64 (%d states), tf=100: median %.2f ms (min %.2f), V_G(start)=%.4f\n",
+  std::printf("MDP 64x64 (%d states), tf=100: median %.2f ms CPU (min %.2f), V_G(start)=%.4f\n",
               m.numStates(), median(times), *std::min_element(times.begin(), times.end()), reach);
 }
 
@@ -71,7 +78,7 @@ void benchMomdp(const std::vector<std::string>& rows, Cell start, Cell goal_cell
       auto p = synthesizeMomdpPolicy(m, {goal}, horizon, prior, {s0}, opt);
       v = p->evaluate(horizon, s0, prior);
     }));
-  std::printf("MOMDP 7x5, N_u=%d, tf=%d, %d belief points: median %.1f ms; V_G=%.6f V_J=%.6f\n",
+  std::printf("MOMDP 7x5, N_u=%d, tf=%d, %d belief points: median %.1f ms CPU; V_G=%.6f V_J=%.6f\n",
               w.numUncertain(), horizon, points, median(times), v.reach_probability, v.value_cost);
   if (!exact) return;
   test::ExactBeliefTree tree(m, goalMask(m, {goal}));
