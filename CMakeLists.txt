@@ -19,7 +19,7 @@ if(DTPP_SANITIZE)
 endif()
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp rospy std_msgs geometry_msgs nav_msgs visualization_msgs tf2 tf2_ros message_generation)
+  roscpp rospy std_msgs std_srvs geometry_msgs nav_msgs visualization_msgs tf2 tf2_ros message_generation)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -38,7 +38,7 @@ endif()
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES dtpp_model dtpp_allocation dtpp_local dtpp_loop
-  CATKIN_DEPENDS roscpp rospy std_msgs geometry_msgs nav_msgs visualization_msgs tf2 tf2_ros message_runtime)
+  CATKIN_DEPENDS roscpp rospy std_msgs std_srvs geometry_msgs nav_msgs visualization_msgs tf2 tf2_ros message_runtime)
 
 # Each module owns one fragment in cmake/modules/ (NN_name.cmake, included in order), so that
 # modules can be added without touching this file. Core modules link only Eigen and yaml-cpp.

@@ -25,6 +25,9 @@
   <depend>visualization_msgs</depend>
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
+  <depend>std_srvs</depend>
+  <depend>coinor-libipopt-dev</depend>
+  <depend>libcli11-dev</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <depend>nlohmann-json-dev</depend>

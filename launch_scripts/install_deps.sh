@@ -17,6 +17,7 @@ packages=(
   libpng-dev
   # numerics, parsing
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libnlopt-cxx-dev
+  ros-std-srvs libstd-srvs-dev python3-std-srvs
   # tests, plots, private network namespaces
   libgtest-dev googletest python3-matplotlib python3-numpy python3-yaml iproute2 util-linux
 )

@@ -1,5 +1,5 @@
 # ROS layer: thin node wrappers over the runtime; the only targets that link roscpp.
-dtpp_library(NAME dtpp_ros DIR src/ros DEPS dtpp_runtime ${catkin_LIBRARIES})
+dtpp_library(NAME dtpp_ros DIR src/ros DEPS dtpp_runtime dtpp_render ${catkin_LIBRARIES})
 target_include_directories(dtpp_ros PUBLIC ${catkin_INCLUDE_DIRS} ${CATKIN_DEVEL_PREFIX}/include)
 add_dependencies(dtpp_ros ${PROJECT_NAME}_generate_messages_cpp)
 

@@ -23,6 +23,11 @@ KinematicSimulatorNode::KinematicSimulatorNode(ros::NodeHandle& nh, ros::NodeHan
         nh.subscribe(ns + "/command", 50, &KinematicSimulatorNode::onCommand, this));
   }
   pose_timer_ = nh.createTimer(ros::Duration(0.1), &KinematicSimulatorNode::publishPoses, this);
+  truth_markers_ = p.get<bool>("truth_markers", false);
+  if (truth_markers_) {
+    markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("/dtpp/markers", 10, true);
+    publishTruth();
+  }
   if (step_timeout_ > 0.0)
     timeout_timer_ =
         nh.createTimer(ros::Duration(0.05), &KinematicSimulatorNode::checkTimeout, this);
@@ -66,6 +71,16 @@ void KinematicSimulatorNode::publishStep(Time completed) {
     observation_pub_[a.id].publish(m);
   }
   publishPoses(ros::TimerEvent());
+  publishTruth();
+}
+
+// The true state of the uncertain cells as markers (planners never see it).
+void KinematicSimulatorNode::publishTruth() {
+  if (!truth_markers_) return;
+  std::vector<bool> blocked;
+  for (int i = 0; i < scenario_.world.numUncertain(); ++i)
+    blocked.push_back(envBlocked(world_->trueEnv(), i));
+  markers_pub_.publish(truth_layer_.update(truthLayerMarkers(scenario_, blocked), ros::Time::now()));
 }
 
 void KinematicSimulatorNode::publishPoses(const ros::TimerEvent&) {

@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 
+#include "dtpp/ros/scene_markers.hpp"
 #include "dtpp/runtime/kinematic_world.hpp"
 
 namespace dtpp {
@@ -23,6 +24,7 @@ class KinematicSimulatorNode {
   void publishStep(Time completed);
   void publishPoses(const ros::TimerEvent&);
   void checkTimeout(const ros::TimerEvent&);
+  void publishTruth();
 
   Scenario scenario_;
   std::unique_ptr<KinematicWorld> world_;
@@ -33,6 +35,9 @@ class KinematicSimulatorNode {
   double step_timeout_ = 0.0;
   ros::WallTime first_command_;
   bool waiting_ = false;
+  bool truth_markers_ = false;
+  ros::Publisher markers_pub_;
+  MarkerLayer truth_layer_;
 };
 
 }  // namespace dtpp
