@@ -1,47 +1,79 @@
-// rostest node: collects every planner node's StepRecord from /dtpp/steps and checks that the
+// rostest node: reads every planner node's step records (the JSON Lines each planner writes with
+// ~record; files, unlike a latched topic, do not depend on who started first) and checks that the
 // decentralized team decided exactly what dtpp_run decides offline for the same scenario and seed.
-// Parameters: ~scenario, ~seed, ~steps, ~timeout (s).
+// Parameters: ~scenario, ~seed, ~steps, ~records (comma-separated files), ~timeout (s).
 
-#include <dtpp/StepRecord.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 
+#include <fstream>
 #include <map>
-#include <mutex>
+#include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "dtpp/core/loop/closed_loop.hpp"
 #include "dtpp/core/task_synthesis.hpp"
 
 namespace {
 
-std::map<std::pair<int, int>, dtpp::StepRecord> g_records;
-std::mutex g_mutex;
+struct Record {
+  int x = 0, y = 0;
+  bool committed = false;
+  int commitment = 0;
+  std::string action;
+  double expected_pure_reward = 0.0;
+  bool digests_agree = false;
+};
+std::map<std::pair<int, int>, Record> g_records;
 
-void onStep(const dtpp::StepRecord::ConstPtr& m) {
-  std::lock_guard<std::mutex> lock(g_mutex);
-  g_records[{m->step, m->robot_id}] = *m;
+// Reads all complete lines of the record files; a planner writes them as it goes.
+void readRecords(const std::vector<std::string>& files) {
+  g_records.clear();
+  for (const std::string& f : files) {
+    std::ifstream in(f);
+    std::string line;
+    while (std::getline(in, line)) {
+      const auto j = nlohmann::json::parse(line, nullptr, false);
+      if (j.is_discarded() || !j.contains("robot")) continue;
+      Record r;
+      r.x = j["cell"][0];
+      r.y = j["cell"][1];
+      r.committed = !j["commitment"].is_null();
+      if (r.committed) r.commitment = j["commitment"];
+      r.action = j["action"];
+      r.expected_pure_reward = j["expected_pure_reward"];
+      r.digests_agree = j["digests_agree"];
+      g_records[{j["t"].get<int>(), j["robot"].get<int>()}] = r;
+    }
+  }
+}
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
 }
 
 TEST(DecentralizedTeam, ReproducesTheOfflineLoop) {
   ros::NodeHandle nh, pnh("~");
-  std::string path;
+  std::string path, records;
   int seed = 1, steps = 10;
   double timeout = 120.0;
   ASSERT_TRUE(pnh.getParam("scenario", path));
   pnh.getParam("seed", seed);
   pnh.getParam("steps", steps);
   pnh.getParam("timeout", timeout);
+  ASSERT_TRUE(pnh.getParam("records", records));
   const dtpp::Scenario sc = dtpp::loadScenario(path);
-  ros::Subscriber sub = nh.subscribe("/dtpp/steps", 1000, onStep);
   const size_t expected = (steps + 1) * sc.agents.size();
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout);
   while (ros::ok() && ros::WallTime::now() < deadline) {
-    ros::spinOnce();
-    {
-      std::lock_guard<std::mutex> lock(g_mutex);
-      if (g_records.size() >= expected) break;
-    }
-    ros::WallDuration(0.01).sleep();
+    readRecords(split(records));
+    if (g_records.size() >= expected) break;
+    ros::WallDuration(0.2).sleep();
   }
   ASSERT_EQ(g_records.size(), expected) << "not every robot reported every step in time";
 
@@ -57,9 +89,9 @@ TEST(DecentralizedTeam, ReproducesTheOfflineLoop) {
   int compared = 0;
   loop.run(steps, [&](const dtpp::TraceStep& r) {
     for (const dtpp::TraceRobot& robot : r.robots) {
-      const dtpp::StepRecord& got = g_records.at({r.t, robot.id});
-      EXPECT_EQ(got.cell.x, robot.cell.x) << "t=" << r.t << " robot " << robot.id;
-      EXPECT_EQ(got.cell.y, robot.cell.y) << "t=" << r.t << " robot " << robot.id;
+      const Record& got = g_records.at({r.t, robot.id});
+      EXPECT_EQ(got.x, robot.cell.x) << "t=" << r.t << " robot " << robot.id;
+      EXPECT_EQ(got.y, robot.cell.y) << "t=" << r.t << " robot " << robot.id;
       EXPECT_EQ(got.committed, robot.commitment.has_value())
           << "t=" << r.t << " robot " << robot.id;
       if (robot.commitment) EXPECT_EQ(got.commitment, *robot.commitment) << "t=" << r.t;
