@@ -1,0 +1,84 @@
+#!/usr/bin/env bash
+# Main job: installs what is missing, builds, runs the paper's turtlebot experiment and writes
+# its trace, summary and plots under one output folder, whose path is the last line printed.
+#
+#   launch_scripts/demo.sh [--mode offline] [--out DIR] [--seed S] [--steps N] [--scenario FILE]
+#                          [--no-build]
+#
+#   --mode offline   (default) the ROS-free closed loop (dtpp_run); the fast path
+#   --out DIR        output folder (default: out/demo-<timestamp> under the current directory)
+#   --seed S         world and task-generator seed (default 1)
+#   --steps N        steps to run (default 100)
+#   --scenario FILE  scenario file (default scenarios/turtlebot_experiment.yaml)
+#   --no-build       use the already built workspace (DTPP_WS, default build/ws) as it is
+#
+# Output folder: trace.jsonl (one JSON object per time step), summary.json, run.txt (the
+# one-line result), trace.png (task assignment and expected pure reward over the whole run, the
+# paper's Fig. 8), trace_first30.png (the first 30 steps). Formats: docs/loop.md.
+# Environment: DTPP_WS (workspace, see build.sh).
+set -euo pipefail
+repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+
+mode=offline
+out=""
+seed=1
+steps=100
+scenario="$repo/scenarios/turtlebot_experiment.yaml"
+build=1
+
+usage() { sed -n '2,18p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+die() { echo "demo.sh: $*" >&2; exit 2; }
+
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --mode) [ $# -ge 2 ] || die "--mode needs a value"; mode=$2; shift 2 ;;
+    --out) [ $# -ge 2 ] || die "--out needs a value"; out=$2; shift 2 ;;
+    --seed) [ $# -ge 2 ] || die "--seed needs a value"; seed=$2; shift 2 ;;
+    --steps) [ $# -ge 2 ] || die "--steps needs a value"; steps=$2; shift 2 ;;
+    --scenario) [ $# -ge 2 ] || die "--scenario needs a value"; scenario=$2; shift 2 ;;
+    --no-build) build=0; shift ;;
+    -h|--help) usage; exit 0 ;;
+    *) die "unknown argument '$1' (see --help)" ;;
+  esac
+done
+[[ "$seed" =~ ^[0-9]+$ ]] || die "--seed must be a non-negative integer, got '$seed'"
+[[ "$steps" =~ ^[0-9]+$ ]] || die "--steps must be a non-negative integer, got '$steps'"
+[ -f "$scenario" ] || die "scenario file '$scenario' not found"
+scenario=$(cd "$(dirname "$scenario")" && pwd)/$(basename "$scenario")
+
+case "$mode" in
+  offline) ;;
+  *) die "unknown --mode '$mode' (available: offline)" ;;
+esac
+
+if [ "$build" = 1 ]; then
+  ws=$("$repo/launch_scripts/build.sh" | tail -n 1)
+else
+  ws=${DTPP_WS:-$repo/build/ws}
+fi
+bin="$ws/devel/lib/dtpp"
+[ -x "$bin/dtpp_run" ] || die "dtpp_run was not built in $bin"
+
+[ -n "$out" ] || out="out/demo-$(date +%Y%m%d-%H%M%S)"
+mkdir -p "$out"
+out=$(cd "$out" && pwd)
+
+run_offline() {
+  local name move_cost
+  name=$(basename "$scenario" .yaml)
+  move_cost=$(/usr/bin/python3 -c 'import sys, yaml
+print((yaml.safe_load(open(sys.argv[1])).get("model") or {}).get("move_cost", 1.0))' "$scenario")
+  "$bin/dtpp_run" --scenario "$scenario" --seed "$seed" --steps "$steps" \
+    --trace "$out/trace.jsonl" --summary "$out/summary.json" | tee "$out/run.txt" >&2
+  /usr/bin/python3 "$repo/scripts/plot_trace.py" "$out/trace.jsonl" -o "$out/trace.png" \
+    --move-cost "$move_cost" --title "$name, seed $seed (dtpp_run, offline)"
+  /usr/bin/python3 "$repo/scripts/plot_trace.py" "$out/trace.jsonl" -o "$out/trace_first30.png" \
+    --move-cost "$move_cost" --t-max 30 --title "$name, seed $seed, t = 0..30"
+}
+
+case "$mode" in
+  offline) run_offline ;;
+esac
+
+echo "demo.sh: wrote $(cd "$out" && ls | tr '\n' ' ')" >&2
+echo "$out"
