@@ -74,6 +74,11 @@ print((yaml.safe_load(open(sys.argv[1])).get("model") or {}).get("move_cost", 1.
     --move-cost "$move_cost" --title "$name, seed $seed (dtpp_run, offline)"
   /usr/bin/python3 "$repo/scripts/plot_trace.py" "$out/trace.jsonl" -o "$out/trace_first30.png" \
     --move-cost "$move_cost" --t-max 30 --title "$name, seed $seed, t = 0..30"
+  # rviz-like pictures, rendered offscreen: a contact sheet of the first steps and one frame.
+  "$bin/dtpp_render" --scenario "$scenario" --trace "$out/trace.jsonl" --sheet 0,2,4,6 \
+    -o "$out/snapshots.png" >&2
+  "$bin/dtpp_render" --scenario "$scenario" --trace "$out/trace.jsonl" --step 0 \
+    -o "$out/step_0000.png" >&2
 }
 
 case "$mode" in

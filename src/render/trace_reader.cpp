@@ -1,5 +1,6 @@
 #include "dtpp/render/trace_reader.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -128,9 +129,10 @@ TraceRecord parseRecord(const json& j, const LineReader& r, int line) {
   const json& belief = r.asArray(r.require(j, "belief", ""), "belief");
   for (size_t i = 0; i < belief.size(); ++i) {
     const double b = r.asDouble(belief[i], LineReader::at("belief", i));
-    if (!(b >= 0.0 && b <= 1.0))
+    // Sums of doubles may overshoot [0, 1] by rounding; anything further off is an error.
+    if (!(b >= -1e-9 && b <= 1.0 + 1e-9))
       r.fail(LineReader::at("belief", i), belief[i], "must be a probability in [0, 1]");
-    rec.belief.push_back(b);
+    rec.belief.push_back(std::clamp(b, 0.0, 1.0));
   }
   if (const json* v = r.optional(j, "true_blocked")) {
     r.asArray(*v, "true_blocked");

@@ -1,5 +1,7 @@
 #include "dtpp/core/belief.hpp"
 
+#include <algorithm>
+
 namespace dtpp {
 
 Belief productBelief(const std::vector<double>& prior_blocked) {
@@ -17,7 +19,7 @@ double blockedMarginal(const Belief& b, int i) {
   double p = 0.0;
   for (int e = 0; e < b.size(); ++e)
     if ((e >> i) & 1) p += b[e];
-  return p;
+  return std::clamp(p, 0.0, 1.0);  // the sum may overshoot by rounding
 }
 
 namespace {
