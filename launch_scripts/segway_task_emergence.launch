@@ -1,0 +1,53 @@
+<launch>
+  <!-- The paper's three-Segway task-emergence run (Fig. 6): three planner nodes over LCM and the
+       physics simulator (ODE Segways with the MPC), or the kinematic simulator with physics:=false.
+         roslaunch dtpp segway_task_emergence.launch [physics:=true] [sim_time:=false] [rviz:=false] [task_generator:=false]
+       LCM multicast needs a route to 224.0.0.0/4 (launch_scripts/netns_run.sh provides one). -->
+  <arg name="scenario" default="$(find dtpp)/scenarios/segway_task_emergence.yaml"/>
+  <arg name="physics" default="true"/>     <!-- true: simulator_node (ODE); false: kinematic_simulator_node -->
+  <arg name="sim_time" default="false"/>   <!-- physics only: /use_sim_time, run as fast as the CPU allows -->
+  <arg name="rviz" default="false"/>
+  <!-- true: the tasks come from scripts/task_generator.py on /dtpp/tasks (planners' external_tasks) -->
+  <arg name="task_generator" default="false"/>
+  <arg name="seed" default="1"/>
+  <arg name="steps" default="12"/>
+  <arg name="lcm_url" default="udpm://239.255.76.67:7667?ttl=0"/>
+  <arg name="segway_config" default="$(find dtpp)/launch_scripts/config/segway.yaml"/>
+  <arg name="turtlebot_config" default="$(find dtpp)/launch_scripts/config/turtlebot.yaml"/>
+
+  <!-- MUMPS (inside Ipopt, the MPC's QP solver) threads through OpenBLAS; threads only contend here. -->
+  <env name="OPENBLAS_NUM_THREADS" value="1"/>
+  <param name="/use_sim_time" value="$(eval physics and sim_time)"/>
+
+  <node if="$(arg physics)" pkg="dtpp" type="simulator_node" name="simulator" output="screen">
+    <param name="scenario" value="$(arg scenario)"/> <param name="seed" value="$(arg seed)"/>
+    <param name="segway_config" value="$(arg segway_config)"/>
+    <param name="turtlebot_config" value="$(arg turtlebot_config)"/>
+    <!-- task_generator.py paces itself in ROS time: a held clock would starve it of time. -->
+    <param name="pause_while_planning" value="$(eval not task_generator)"/>
+  </node>
+  <node unless="$(arg physics)" pkg="dtpp" type="kinematic_simulator_node" name="simulator" output="screen">
+    <param name="scenario" value="$(arg scenario)"/> <param name="seed" value="$(arg seed)"/>
+  </node>
+
+  <node pkg="dtpp" type="planner_node" name="planner_1" output="screen">
+    <param name="robot_id" value="1"/> <param name="scenario" value="$(arg scenario)"/>
+    <param name="steps" value="$(arg steps)"/> <param name="seed" value="$(arg seed)"/>
+    <param name="lcm_url" value="$(arg lcm_url)"/> <param name="external_tasks" value="$(arg task_generator)"/>
+  </node>
+  <node pkg="dtpp" type="planner_node" name="planner_2" output="screen">
+    <param name="robot_id" value="2"/> <param name="scenario" value="$(arg scenario)"/>
+    <param name="steps" value="$(arg steps)"/> <param name="seed" value="$(arg seed)"/>
+    <param name="lcm_url" value="$(arg lcm_url)"/> <param name="external_tasks" value="$(arg task_generator)"/>
+  </node>
+  <node pkg="dtpp" type="planner_node" name="planner_3" output="screen">
+    <param name="robot_id" value="3"/> <param name="scenario" value="$(arg scenario)"/>
+    <param name="steps" value="$(arg steps)"/> <param name="seed" value="$(arg seed)"/>
+    <param name="lcm_url" value="$(arg lcm_url)"/> <param name="external_tasks" value="$(arg task_generator)"/>
+  </node>
+
+  <node if="$(arg task_generator)" pkg="dtpp" type="task_generator.py" name="task_generator" output="screen">
+    <param name="scenario" value="$(arg scenario)"/> <param name="seed" value="$(arg seed)"/>
+  </node>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find dtpp)/rviz/dtpp.rviz"/>
+</launch>
