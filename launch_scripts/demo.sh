@@ -2,10 +2,13 @@
 # Main job: installs what is missing, builds, runs the paper's turtlebot experiment and writes
 # its trace, summary and plots under one output folder, whose path is the last line printed.
 #
-#   launch_scripts/demo.sh [--mode offline] [--out DIR] [--seed S] [--steps N] [--scenario FILE]
+#   launch_scripts/demo.sh [--mode offline|ros|physics] [--out DIR] [--seed S] [--steps N] [--scenario FILE]
 #                          [--no-build]
 #
 #   --mode offline   (default) the ROS-free closed loop (dtpp_run); the fast path
+#   --mode ros       also the full node graph: a planner_node per robot over LCM and the kinematic
+#                    simulator, in a private network namespace (records planner_<id>.jsonl)
+#   --mode physics   the same with the ODE physics simulator (sim time, as fast as it can)
 #   --out DIR        output folder (default: out/demo-<timestamp> under the current directory)
 #   --seed S         world and task-generator seed (default 1)
 #   --steps N        steps to run (default 100)
@@ -14,7 +17,9 @@
 #
 # Output folder: trace.jsonl (one JSON object per time step), summary.json, run.txt (the
 # one-line result), trace.png (task assignment and expected pure reward over the whole run, the
-# paper's Fig. 8), trace_first30.png (the first 30 steps). Formats: docs/loop.md.
+# paper's Fig. 8), trace_first30.png (the first 30 steps), snapshots.png and step_0000.png
+# (rviz-like pictures from dtpp_render); with --mode ros|physics also planner_<id>.jsonl and
+# roslaunch.log. Formats: docs/loop.md.
 # Environment: DTPP_WS (workspace, see build.sh).
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -47,8 +52,8 @@ done
 scenario=$(cd "$(dirname "$scenario")" && pwd)/$(basename "$scenario")
 
 case "$mode" in
-  offline) ;;
-  *) die "unknown --mode '$mode' (available: offline)" ;;
+  offline|ros|physics) ;;
+  *) die "unknown --mode '$mode' (available: offline, ros, physics)" ;;
 esac
 
 if [ "$build" = 1 ]; then
@@ -81,8 +86,30 @@ print((yaml.safe_load(open(sys.argv[1])).get("model") or {}).get("move_cost", 1.
     -o "$out/step_0000.png" >&2
 }
 
+# The full node graph: one planner process per robot over LCM (in a private network namespace),
+# the kinematic (ros) or ODE physics (physics) simulator; then the offline run for comparison.
+run_graph() {
+  local launch physics name
+  name=$(basename "$scenario" .yaml)
+  launch="$name.launch"
+  [ -f "$repo/launch_scripts/$launch" ] || die "no launch file launch_scripts/$launch for this scenario"
+  physics=false
+  [ "$mode" = physics ] && physics=true
+  "$repo/launch_scripts/netns_run.sh" bash -c "source '$ws/devel/setup.bash' && roslaunch dtpp $launch \
+      scenario:='$scenario' seed:=$seed steps:=$steps physics:=$physics sim_time:=$physics \
+      record:='$out/planner' exit_when_done:=true" > "$out/roslaunch.log" 2>&1 || true
+  ls "$out"/planner_*.jsonl > /dev/null 2>&1 || die "the node graph wrote no records (see $out/roslaunch.log)"
+  echo "demo.sh: node graph done; per-robot records in $out/planner_<id>.jsonl" >&2
+}
+
 case "$mode" in
   offline) run_offline ;;
+  ros|physics)
+    run_graph
+    run_offline
+    /usr/bin/python3 "$repo/scripts/compare_records.py" "$out/trace.jsonl" "$out"/planner_*.jsonl >&2 ||
+      echo "demo.sh: the decentralized run differs from the offline run (see above)" >&2
+    ;;
 esac
 
 echo "demo.sh: wrote $(cd "$out" && ls | tr '\n' ' ')" >&2

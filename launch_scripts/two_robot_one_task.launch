@@ -11,6 +11,10 @@
   <arg name="task_generator" default="false"/>
   <arg name="seed" default="1"/>
   <arg name="steps" default="11"/>
+  <!-- record: prefix of per-robot step records (PREFIX_<id>.jsonl); empty = none.
+       exit_when_done: shut the graph down when the planners finish their steps. -->
+  <arg name="record" default=""/>
+  <arg name="exit_when_done" default="false"/>
   <arg name="lcm_url" default="udpm://239.255.76.67:7667?ttl=0"/>
   <arg name="segway_config" default="$(find dtpp)/launch_scripts/config/segway.yaml"/>
   <arg name="turtlebot_config" default="$(find dtpp)/launch_scripts/config/turtlebot.yaml"/>
@@ -31,13 +35,15 @@
     <param name="scenario" value="$(arg scenario)"/> <param name="seed" value="$(arg seed)"/>
   </node>
 
-  <node pkg="dtpp" type="planner_node" name="planner_1" output="screen">
-    <param name="robot_id" value="1"/> <param name="scenario" value="$(arg scenario)"/>
+  <node pkg="dtpp" type="planner_node" name="planner_1" output="screen" required="$(arg exit_when_done)">
+    <param name="robot_id" value="1"/>
+    <param name="record" value="$(arg record)_1.jsonl" unless="$(eval record == '')"/> <param name="scenario" value="$(arg scenario)"/>
     <param name="steps" value="$(arg steps)"/> <param name="seed" value="$(arg seed)"/>
     <param name="lcm_url" value="$(arg lcm_url)"/> <param name="external_tasks" value="$(arg task_generator)"/>
   </node>
-  <node pkg="dtpp" type="planner_node" name="planner_2" output="screen">
-    <param name="robot_id" value="2"/> <param name="scenario" value="$(arg scenario)"/>
+  <node pkg="dtpp" type="planner_node" name="planner_2" output="screen" required="$(arg exit_when_done)">
+    <param name="robot_id" value="2"/>
+    <param name="record" value="$(arg record)_2.jsonl" unless="$(eval record == '')"/> <param name="scenario" value="$(arg scenario)"/>
     <param name="steps" value="$(arg steps)"/> <param name="seed" value="$(arg seed)"/>
     <param name="lcm_url" value="$(arg lcm_url)"/> <param name="external_tasks" value="$(arg task_generator)"/>
   </node>
