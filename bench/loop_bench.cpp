@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "dtpp/core/scenario_models.hpp"
 #include "dtpp/core/allocation/exact_solver.hpp"
 #include "dtpp/core/loop/closed_loop.hpp"
 #include "dtpp/core/task_synthesis.hpp"
@@ -86,11 +87,7 @@ struct Setting {
   explicit Setting(const std::string& path)
       : scenario(loadScenario(path)),
         planning(buildGridMomdp(scenario.world, scenario.model)),
-        execution(buildGridMomdp(scenario.world, execParams(scenario.model))) {}
-  static GridModelParams execParams(GridModelParams p) {
-    p.move_failure_probability = 0.0;
-    return p;
-  }
+        execution(buildGridMomdp(scenario.world, executionParams(scenario.model))) {}
   std::unique_ptr<PolicyLibrary> newLibrary() const {
     return std::make_unique<PolicyLibrary>(planning, scenario.world,
                                            synthesisOptions(scenario.planner));

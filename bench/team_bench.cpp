@@ -37,6 +37,7 @@
 #include <thread>
 #include <vector>
 
+#include "dtpp/core/scenario_models.hpp"
 #include "dtpp/comm/lcm_transport.hpp"
 #include "dtpp/comm/multicast_route.hpp"
 #include "dtpp/core/error.hpp"
@@ -358,17 +359,10 @@ PingResult finishPing(PingRun& run, bool stop) {
 // ---------------------------------------------------------------------------------------------
 // The team.
 
-struct Models {
+struct Models : ScenarioModels {
   Scenario scenario;
-  Momdp planning, execution;
-  explicit Models(const std::string& path)
-      : scenario(loadScenario(path)),
-        planning(buildGridMomdp(scenario.world, scenario.model)),
-        execution(buildGridMomdp(scenario.world, [&] {
-          GridModelParams p = scenario.model;
-          p.move_failure_probability = 0.0;
-          return p;
-        }())) {}
+  explicit Models(const std::string& path) : Models(loadScenario(path)) {}
+  explicit Models(Scenario s) : ScenarioModels(s), scenario(std::move(s)) {}
 };
 
 std::vector<AgentId> agentIds(const Scenario& s) {

@@ -6,6 +6,7 @@
 
 #include "dtpp/core/error.hpp"
 #include "dtpp/core/loop/trace_io.hpp"
+#include "dtpp/core/scenario_models.hpp"
 #include "dtpp/core/task_synthesis.hpp"
 
 namespace {
@@ -46,11 +47,8 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     const dtpp::Scenario sc = dtpp::loadScenario(scenario_path);
-    const dtpp::Momdp planning = dtpp::buildGridMomdp(sc.world, sc.model);
-    dtpp::GridModelParams exec_params = sc.model;
-    exec_params.move_failure_probability = 0.0;
-    const dtpp::Momdp execution = dtpp::buildGridMomdp(sc.world, exec_params);
-    dtpp::PolicyLibrary library(planning, sc.world, dtpp::synthesisOptions(sc.planner));
+    const dtpp::ScenarioModels models(sc);
+    dtpp::PolicyLibrary library(models.planning, sc.world, dtpp::synthesisOptions(sc.planner));
     dtpp::ClosedLoopOptions options;
     options.seed = seed;
     options.planner = dtpp::plannerOptions(sc.planner);
@@ -58,7 +56,7 @@ int main(int argc, char** argv) {
     options.planner.local_resolution = !no_local;
     std::ofstream trace;
     if (!trace_path.empty()) trace = openOutput(trace_path, "--trace");
-    dtpp::ClosedLoop loop(sc, planning, execution, library, options);
+    dtpp::ClosedLoop loop(sc, models.planning, models.execution, library, options);
     const dtpp::EpisodeSummary summary =
         loop.run(steps >= 0 ? steps : defaultSteps(sc), [&](const dtpp::TraceStep& r) {
           if (trace) trace << dtpp::traceStepToJson(r).dump() << "\n";

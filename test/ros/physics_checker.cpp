@@ -25,6 +25,7 @@
 #include <sstream>
 
 #include "dtpp/core/loop/closed_loop.hpp"
+#include "dtpp/core/scenario_models.hpp"
 #include "dtpp/core/task_synthesis.hpp"
 
 namespace {
@@ -160,15 +161,12 @@ class SegwayPhysics : public testing::Test {
 
 TEST_F(SegwayPhysics, DecisionsEqualTheOfflineLoop) {
   const dtpp::Scenario& sc = g_scenario;
-  const dtpp::Momdp planning = dtpp::buildGridMomdp(sc.world, sc.model);
-  dtpp::GridModelParams exec = sc.model;
-  exec.move_failure_probability = 0.0;
-  const dtpp::Momdp execution = dtpp::buildGridMomdp(sc.world, exec);
-  dtpp::PolicyLibrary library(planning, sc.world, dtpp::synthesisOptions(sc.planner));
+  const dtpp::ScenarioModels models(sc);
+  dtpp::PolicyLibrary library(models.planning, sc.world, dtpp::synthesisOptions(sc.planner));
   dtpp::ClosedLoopOptions opt;
   opt.seed = static_cast<std::uint64_t>(g_seed);
   opt.planner = dtpp::plannerOptions(sc.planner);
-  dtpp::ClosedLoop loop(sc, planning, execution, library, opt);
+  dtpp::ClosedLoop loop(sc, models.planning, models.execution, library, opt);
   int compared = 0;
   const dtpp::EpisodeSummary episode = loop.run(g_steps, [&](const dtpp::TraceStep& r) {
     for (const dtpp::TraceRobot& robot : r.robots) {

@@ -6,23 +6,17 @@
 #include <thread>
 
 #include "dtpp/comm/memory_transport.hpp"
+#include "dtpp/core/scenario_models.hpp"
 #include "dtpp/core/task_synthesis.hpp"
 #include "dtpp/runtime/planner_runtime.hpp"
 
 namespace dtpp {
 namespace {
 
-struct Models {
+struct Models : ScenarioModels {
   Scenario scenario;
-  Momdp planning, execution;
-  explicit Models(const std::string& path)
-      : scenario(loadScenario(path)),
-        planning(buildGridMomdp(scenario.world, scenario.model)),
-        execution(buildGridMomdp(scenario.world, [&] {
-          GridModelParams p = scenario.model;
-          p.move_failure_probability = 0.0;
-          return p;
-        }())) {}
+  explicit Models(const std::string& path) : Models(loadScenario(path)) {}
+  explicit Models(Scenario s) : ScenarioModels(s), scenario(std::move(s)) {}
 };
 
 using Decisions = std::map<std::pair<Time, AgentId>, RuntimeStepRecord>;

@@ -1,6 +1,14 @@
 #include "dtpp/core/task_synthesis.hpp"
 
+#include "dtpp/core/scenario_models.hpp"
+
 namespace dtpp {
+
+GridModelParams executionParams(const GridModelParams& planning) {
+  GridModelParams p = planning;
+  p.move_failure_probability = 0.0;
+  return p;
+}
 
 std::vector<StateId> goalStates(const GridWorld& world, const TaskSpec& task) {
   std::vector<StateId> goal;

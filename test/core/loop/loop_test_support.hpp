@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "dtpp/core/scenario_models.hpp"
 #include "dtpp/core/loop/closed_loop.hpp"
 #include "dtpp/core/loop/trace_io.hpp"
 #include "dtpp/core/task_synthesis.hpp"
@@ -28,11 +29,7 @@ inline std::string readText(const std::string& path) {
   return ss.str();
 }
 
-inline GridModelParams executionParams(const GridModelParams& planning) {
-  GridModelParams p = planning;
-  p.move_failure_probability = 0.0;
-  return p;
-}
+using dtpp::executionParams;  // the core's, from scenario_models.hpp
 
 /// Everything a ClosedLoop needs, built the way dtpp_run builds it. Not movable: the library
 /// and the models refer to the members.
