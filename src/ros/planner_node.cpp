@@ -1,10 +1,17 @@
 #include "dtpp/ros/planner_node.hpp"
 
 #include <dtpp/StepRecord.h>
+#include <dtpp/Task.h>
+#include <nav_msgs/Odometry.h>
+#include <std_msgs/String.h>
 
+#include <atomic>
+#include <cmath>
 #include <fstream>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <thread>
 
 #include "dtpp/comm/digest.hpp"
 #include "dtpp/comm/lcm_transport.hpp"
@@ -32,7 +39,74 @@ int defaultSteps(const Scenario& s) {
   return steps;
 }
 
+std::chrono::milliseconds millis(double seconds) {
+  return std::chrono::milliseconds(static_cast<long>(std::llround(1000.0 * seconds)));
+}
+
+nlohmann::json countersJson(const ChannelCounters& c) {
+  return {{"published", c.published},
+          {"published_bytes", c.published_bytes},
+          {"publish_rejected", c.publish_rejected},
+          {"raw_received", c.raw_received},
+          {"received", c.received},
+          {"ignored_own", c.ignored_own},
+          {"dropped_malformed", c.dropped_malformed},
+          {"dropped_foreign_team", c.dropped_foreign_team},
+          {"dropped_bad_fingerprint", c.dropped_bad_fingerprint},
+          {"dropped_out_of_range", c.dropped_out_of_range},
+          {"dropped_injected", c.dropped_injected},
+          {"sequence_gaps", c.sequence_gaps}};
+}
+
+// Publishes heartbeat_t from its own thread and transport, so that a planner busy synthesizing a
+// policy or solving Loc_res is not mistaken for a dead one. Silent while the runtime is joining.
+class HeartbeatThread {
+ public:
+  HeartbeatThread(TransportConfig config, LcmTransportOptions lcm, std::chrono::milliseconds period,
+                  const PlannerRuntime& runtime)
+      : transport_(config, lcm), period_(period), runtime_(runtime) {
+    thread_ = std::thread([this] { loop(); });
+  }
+  ~HeartbeatThread() {
+    stop_ = true;
+    thread_.join();
+  }
+
+ private:
+  void loop() {
+    while (!stop_) {
+      const RuntimeStatus s = runtime_.status();
+      if (s.member) {
+        dtpp_lcm::heartbeat_t hb{};
+        hb.step = std::max(0, s.step);
+        hb.phase = s.phase;
+        hb.cell = {s.cell.x, s.cell.y};
+        transport_.publish(hb);
+      }
+      transport_.poll(period_);  // nothing subscribed: a sleep that keeps LCM serviced
+    }
+  }
+
+  LcmTransport transport_;
+  std::chrono::milliseconds period_;
+  const PlannerRuntime& runtime_;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
+
 }  // namespace
+
+std::int64_t plannerFingerprint(const std::string& scenario_text, std::uint64_t seed,
+                                const std::string& allocator, bool local_resolution,
+                                bool external_tasks) {
+  return Digest64()
+      .addString(scenario_text)
+      .addInt(static_cast<std::int64_t>(seed))
+      .addString(allocator)
+      .addInt(local_resolution)
+      .addInt(external_tasks)
+      .value();
+}
 
 struct PlannerNode::Impl {
   ros::NodeHandle& nh;
@@ -42,11 +116,20 @@ struct PlannerNode::Impl {
   std::string record_path;
   ClosedLoopOptions options;
   RuntimeOptions runtime;
+  bool heartbeat_thread = true;
+  double heartbeat_period = 0.1;
+  TransportConfig cfg;
+  LcmTransportOptions lcm;
+  std::mutex odom_mutex;  // before the subscribers and the runtime that use it
+  std::optional<Cell> odom_cell;
   std::unique_ptr<Momdp> planning, execution;
   std::unique_ptr<PolicyLibrary> library;
   std::unique_ptr<LcmTransport> transport;
   std::unique_ptr<RosRobotLink> link;
-  ros::Publisher steps_pub;
+  std::unique_ptr<PlannerRuntime> rt;
+  std::unique_ptr<HeartbeatThread> heartbeats;
+  ros::Publisher steps_pub, status_pub;
+  ros::Subscriber odom_sub, task_sub;  // destroyed before the runtime their callbacks use
 
   Impl(ros::NodeHandle& n, ros::NodeHandle& pn) : nh(n) {
     const ParamLoader p(pn);
@@ -64,40 +147,123 @@ struct PlannerNode::Impl {
     if (!kind) p.fail("allocator", allocator, "must be maxsum, bounded, exact or greedy");
     options.planner.allocator = *kind;
     options.planner.local_resolution = p.get<bool>("local_resolution", true);
-    runtime.resend_period = std::chrono::milliseconds(
-        static_cast<int>(1000 * p.getInRange("resend_period", 0.02, 0.001, 10.0)));
-    runtime.member_timeout = std::chrono::milliseconds(
-        static_cast<int>(1000 * p.getInRange("member_timeout", 30.0, 0.1, 3600.0)));
+    runtime.resend_period = millis(p.getInRange("resend_period", 0.02, 0.001, 10.0));
+    runtime.member_timeout = millis(p.getInRange("member_timeout", 10.0, 0.1, 3600.0));
+    runtime.startup_timeout = millis(p.getInRange("startup_timeout", 120.0, 0.1, 86400.0));
+    heartbeat_period = p.getInRange("heartbeat_period", 0.1, 0.005, 60.0);
+    heartbeat_thread = p.get<bool>("heartbeat_thread", true);
+    runtime.heartbeat_period =
+        heartbeat_thread ? std::chrono::milliseconds(0) : millis(heartbeat_period);
+    const std::string start = p.get<std::string>("start", "auto");
+    if (start == "fresh")
+      runtime.start = StartMode::kFresh;
+    else if (start == "join")
+      runtime.start = StartMode::kJoin;
+    else if (start == "auto")
+      runtime.start = StartMode::kAuto;
+    else
+      p.fail("start", start, "must be fresh, join or auto");
+    runtime.join_listen = millis(p.getInRange("join_listen", 1.0, 0.0, 600.0));
+    runtime.join_timeout = millis(p.getInRange("join_timeout", 0.0, 0.0, 86400.0));
+    runtime.rejoin_on_exclusion = p.get<bool>("rejoin_on_exclusion", true);
+    runtime.external_tasks = p.get<bool>("external_tasks", false);
+    runtime.external_start_wait = millis(p.getInRange("task_wait", 10.0, 0.0, 3600.0));
+    runtime.task_settle = millis(p.getInRange("task_settle", 0.5, 0.0, 60.0));
+    runtime.die_at_step = p.get<int>("die_at_step", -1);
+    const std::string die_point = p.get<std::string>("die_point", "start");
+    const auto point = parseDeathPoint(die_point);
+    if (!point)
+      p.fail("die_point", die_point, "must be start, maxsum, ready, committed or commanded");
+    runtime.die_point = runtime.die_at_step >= 0 ? *point : DeathPoint::kNone;
     record_path = p.get<std::string>("record", "");
 
     planning = std::make_unique<Momdp>(buildGridMomdp(scenario.world, scenario.model));
     GridModelParams exec = scenario.model;
     exec.move_failure_probability = 0.0;
     execution = std::make_unique<Momdp>(buildGridMomdp(scenario.world, exec));
-    library = std::make_unique<PolicyLibrary>(*planning, scenario.world, synthesisOptions(scenario.planner));
+    library = std::make_unique<PolicyLibrary>(*planning, scenario.world,
+                                              synthesisOptions(scenario.planner));
 
-    TransportConfig cfg;
     cfg.team = p.get<int>("team", 0);
     cfg.self_id = robot_id;
     cfg.incarnation = static_cast<std::int64_t>(ros::WallTime::now().toNSec());
-    // Robots agree only with robots that run the same scenario, seed and planner settings.
-    cfg.fingerprint = Digest64()
-                          .addString(fileText(scenario_path))
-                          .addInt(static_cast<std::int64_t>(options.seed))
-                          .addString(allocator)
-                          .addInt(options.planner.local_resolution)
-                          .value();
+    cfg.fingerprint = plannerFingerprint(fileText(scenario_path), options.seed, allocator,
+                                         options.planner.local_resolution, runtime.external_tasks);
     for (const AgentSpec& a : scenario.agents) cfg.limits.agents.push_back(a.id);
     cfg.limits.grid_width = scenario.world.width();
     cfg.limits.grid_height = scenario.world.height();
     cfg.limits.num_observations = 1 << scenario.world.numUncertain();
     cfg.loss.receive_drop_rate = p.getInRange("drop_rate", 0.0, 0.0, 1.0);
     cfg.loss.seed = static_cast<std::uint64_t>(robot_id) * 7919 + options.seed;
-    LcmTransportOptions lcm;
     lcm.url = p.get<std::string>("lcm_url", lcm.url);
     transport = std::make_unique<LcmTransport>(cfg, lcm);
     link = std::make_unique<RosRobotLink>(nh, robot_id, scenario.cell_size);
     steps_pub = nh.advertise<dtpp::StepRecord>("/dtpp/steps", 100, true);
+    status_pub = nh.advertise<std_msgs::String>("/dtpp/planner_status", 100, true);
+
+    const std::string ns = "/robot_" + std::to_string(robot_id);
+    odom_sub = nh.subscribe(ns + "/odom", 5, &Impl::onOdom, this);
+    runtime.current_cell = [this] {
+      std::lock_guard<std::mutex> lock(odom_mutex);
+      return odom_cell;
+    };
+    rt = std::make_unique<PlannerRuntime>(scenario, *planning, *execution, *library, robot_id,
+                                          *transport, *link, options, runtime);
+    if (runtime.external_tasks) task_sub = nh.subscribe("/dtpp/tasks", 1000, &Impl::onTask, this);
+    if (heartbeat_thread) {
+      LcmTransportOptions hb = lcm;
+      hb.self_test_timeout_ms = 0;  // the main transport has tested the loopback already
+      heartbeats = std::make_unique<HeartbeatThread>(cfg, hb, millis(heartbeat_period), *rt);
+    }
+  }
+
+  void onOdom(const nav_msgs::Odometry::ConstPtr& m) {
+    const double c = scenario.cell_size;
+    const Cell cell{static_cast<int>(std::floor(m->pose.pose.position.x / c)),
+                    static_cast<int>(std::floor(m->pose.pose.position.y / c))};
+    if (!scenario.world.inside(cell)) return;
+    std::lock_guard<std::mutex> lock(odom_mutex);
+    odom_cell = cell;
+  }
+
+  void onTask(const dtpp::Task::ConstPtr& m) {
+    TaskSpec k;
+    k.id = m->id;
+    k.t0 = m->t0;
+    k.tf = m->tf;
+    for (const auto& g : m->goal) k.goal.push_back(ros_conv::fromMsg(g));
+    k.reward = m->reward;
+    k.candidates = m->candidates;
+    if (!rt->offerTask(k))
+      ROS_WARN_THROTTLE(5.0, "planner %d: task %d from /dtpp/tasks rejected", robot_id, m->id);
+  }
+
+  nlohmann::json statusJson(const RuntimeStepRecord* r, bool done) const {
+    const RuntimeStatus s = rt->status();
+    nlohmann::json channels = nlohmann::json::object();
+    for (TeamChannel c : kAllTeamChannels)
+      channels[teamChannelSuffix(c)] = countersJson(transport->stats()[c]);
+    nlohmann::json j{{"robot", robot_id},
+                     {"done", done},
+                     {"restarts", s.restarts},
+                     {"protocol_violations", s.protocol_violations},
+                     {"rejected_tasks", s.rejected_tasks},
+                     {"digest_mismatches", rt->digestMismatches()},
+                     {"transport", countersJson(transport->stats().total())},
+                     {"channels", channels}};
+    if (r) {
+      j["step"] = r->t;
+      j["members"] = r->members;
+      j["attempts"] = r->attempts;
+      j["digests_agree"] = r->digests_agree;
+      j["task_digest"] = r->task_digest;
+      j["state_digest"] = r->state_digest;
+      j["held_back"] = r->held_back;
+      j["cell"] = {r->cell.x, r->cell.y};
+      j["action"] = gridActionName(r->action);
+      j["commitment"] = r->commitment ? nlohmann::json(*r->commitment) : nullptr;
+    }
+    return j;
   }
 
   void publish(const RuntimeStepRecord& r, std::ofstream& record) {
@@ -115,39 +281,53 @@ struct PlannerNode::Impl {
     m.digests_agree = r.digests_agree;
     m.step_seconds = r.step_seconds;
     steps_pub.publish(m);
-    if (record)
-      record << nlohmann::json{{"t", r.t},
-                               {"robot", r.robot},
-                               {"cell", {r.cell.x, r.cell.y}},
-                               {"commitment", r.commitment ? nlohmann::json(*r.commitment) : nullptr},
-                               {"action", gridActionName(r.action)},
-                               {"expected_pure_reward", r.expected_pure_reward},
-                               {"maxsum_iterations", r.maxsum_iterations},
-                               {"digests_agree", r.digests_agree},
-                               {"step_seconds", r.step_seconds}}
-                    .dump()
-             << "\n";
+    const nlohmann::json status = statusJson(&r, false);
+    std_msgs::String s;
+    s.data = status.dump();
+    status_pub.publish(s);
+    if (record) {
+      nlohmann::json line{{"t", r.t},
+                          {"robot", r.robot},
+                          {"cell", {r.cell.x, r.cell.y}},
+                          {"commitment", r.commitment ? nlohmann::json(*r.commitment) : nullptr},
+                          {"action", gridActionName(r.action)},
+                          {"expected_pure_reward", r.expected_pure_reward},
+                          {"maxsum_iterations", r.maxsum_iterations},
+                          {"digests_agree", r.digests_agree},
+                          {"step_seconds", r.step_seconds},
+                          {"members", r.members},
+                          {"attempts", r.attempts},
+                          {"transport", status["transport"]}};
+      record << line.dump() << "\n" << std::flush;
+    }
   }
 
   int run() {
     std::ofstream record;
     if (!record_path.empty()) record.open(record_path);
-    PlannerRuntime rt(scenario, *planning, *execution, *library, robot_id, *transport, *link,
-                      options, runtime);
-    ROS_INFO("planner %d: %zu robots, %d steps, LCM %s", robot_id, scenario.agents.size(), steps,
-             transport->effectiveUrl().c_str());
-    rt.run(steps, [&](const RuntimeStepRecord& r) {
+    ROS_INFO("planner %d: %zu robots, %d steps, LCM %s%s", robot_id, scenario.agents.size(), steps,
+             transport->effectiveUrl().c_str(), runtime.external_tasks ? ", external tasks" : "");
+    rt->run(steps, [&](const RuntimeStepRecord& r) {
       publish(r, record);
+      if (r.attempts > 1 || r.members.size() != scenario.agents.size())
+        ROS_INFO("planner %d: step %d with %zu members after %d attempt(s)", robot_id, r.t,
+                 r.members.size(), r.attempts);
       ROS_DEBUG("planner %d: step %d action %s", robot_id, r.t, gridActionName(r.action));
     });
-    ROS_INFO("planner %d: done, %d digest mismatches", robot_id, rt.digestMismatches());
-    return rt.digestMismatches() == 0 ? 0 : 3;
+    std_msgs::String s;
+    s.data = statusJson(nullptr, true).dump();
+    status_pub.publish(s);
+    ROS_INFO("planner %d: done, %d digest mismatches", robot_id, rt->digestMismatches());
+    ros::WallDuration(0.2).sleep();  // let the latched status reach late subscribers
+    return rt->digestMismatches() == 0 ? 0 : 3;
   }
 };
 
 PlannerNode::PlannerNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh)
     : impl_(std::make_unique<Impl>(nh, private_nh)) {}
 PlannerNode::~PlannerNode() = default;
-int PlannerNode::run() { return impl_->run(); }
+int PlannerNode::run() {
+  return impl_->run();
+}
 
 }  // namespace dtpp

@@ -1,37 +1,97 @@
 #pragma once
-// One robot's planner in a decentralized team (issue "Decentralized runtime"): the per-step
-// protocol over a TeamTransport (LCM between processes, memory in tests).
-//
-// Step t, every robot in lockstep:
-//  1. Barrier: publish (step, cell s_t, action a_{t-1}, observation o_t, digests of the task set
-//     and belief held before this evidence); wait for every member's barrier of step t.
-//  2. Apply the evidence of all robots through TeamState (belief update in robot-id order,
-//     arrivals, payouts, new tasks): every robot now holds the same state.
-//  3. Allocation: distributed max-sum (DistributedMaxSum), or the configured reference solver
-//     computed locally.
-//  4. Obtain_partition; a robot alone follows its policy; a component's lowest-id robot hosts
-//     Loc_res and publishes the joint action, the others wait for it.
-//  5. Command the robot and wait until it has arrived and observed.
+// One robot's planner in a decentralized team (issue 6 "Decentralized runtime"): the per-step
+// protocol over a TeamTransport (LCM between processes, memory in tests). The full protocol, its
+// guarantees and their assumptions are in docs/runtime.md; in short, step t:
+//  1. (external tasks) the relay, the lowest-id member, announces new tasks for a join step and
+//     holds its barrier of that step until every member has acknowledged them.
+//  2. Barrier: publish (step, cell s_t, a_{t-1}, o_t, digests of the state held before this
+//     evidence, the proposed member set); the step's member set V_t is the intersection of the
+//     proposals: a member silent for member_timeout is dropped from one's proposal, and one
+//     adopts every smaller proposal of a member. Done when every member of V_t proposed V_t.
+//  3. The evidence of V_t is applied to the state of t-1 (RuntimeTeamState): belief update in
+//     robot-id order, arrivals, payouts, new tasks. Robots that left keep their cells, blocked.
+//  4. Allocation among V_t: distributed max-sum (DistributedMaxSum) or the reference solver.
+//  5. Ready round: every member publishes "ready(t)" and commits once it holds the ready of
+//     every member it does not consider gone. Until it commits, a member that sees a smaller
+//     proposal for step t (someone found a member gone) re-runs 2-5 from the state of t-1 with
+//     the smaller set. A member never commits while another can still restart, which makes the
+//     member set, the allocation and the actions agreed.
+//  6. Obtain_partition over every occupied cell (robots that left included, frozen); a component
+//     with two or more live robots is resolved by its lowest live id, which publishes the joint
+//     action (the others compute it themselves if the host is gone: Loc_res is deterministic);
+//     frozen robots stay and nobody moves into the cell of a robot that stays (holdBackMoves).
+//  7. Command the robot and wait until it has arrived and observed.
 // Lost messages: a robot waiting for a message re-requests it (ack_t RESEND) every
-// resend_period and re-publishes its own latest message; every robot keeps the messages of the
-// current and previous step to answer requests. Duplicates are ignored.
+// resend_period and re-publishes its own latest message; duplicates are ignored.
+// Rejoin: a robot that (re)starts while the team runs sends JOIN; the lowest-id member admits it
+// in its ready message for the next step and sends it the state (StateTransfer).
 
 #include <chrono>
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
+#include <set>
+#include <stdexcept>
+#include <vector>
 
 #include "dtpp/comm/team_transport.hpp"
 #include "dtpp/core/loop/closed_loop.hpp"
 #include "dtpp/runtime/distributed_max_sum.hpp"
 #include "dtpp/runtime/robot_link.hpp"
+#include "dtpp/runtime/runtime_team_state.hpp"
 
 namespace dtpp {
 
+/// Debug fault injection: the planner stops dead (RuntimeDeath) or stalls at a chosen point of one
+/// step (RuntimeOptions::die_at_step, die_point, debug_stall).
+enum class DeathPoint {
+  kNone,
+  kStepStart,  ///< before publishing the barrier of the step
+  kMaxSum,     ///< after publishing its first max-sum batch of the step
+  kReady,      ///< after publishing its ready message
+  kCommitted,  ///< after committing, before local resolution and the command
+  kCommanded,  ///< after commanding the robot, before waiting for it
+};
+/// "start", "maxsum", "ready", "committed", "commanded"; nullopt for anything else.
+std::optional<DeathPoint> parseDeathPoint(const std::string& name);
+
+enum class StartMode {
+  kFresh,  ///< start at step 0 with every scenario robot
+  kJoin,   ///< join a running team (JOIN + state transfer)
+  kAuto,   ///< join when a team is heard beyond step 0 within join_listen, else fresh
+};
+
 struct RuntimeOptions {
   std::chrono::milliseconds resend_period{20};
-  /// A member silent this long while awaited aborts the step with TeamTimeout.
+  /// A member silent this long (own waiting time; heartbeats count) is considered gone.
   std::chrono::milliseconds member_timeout{10000};
+  /// Same for a member never heard from at all (start-up of the team).
+  std::chrono::milliseconds startup_timeout{60000};
+  /// 0: no heartbeats from the runtime (e.g. a separate heartbeat thread sends them).
+  std::chrono::milliseconds heartbeat_period{100};
+  StartMode start = StartMode::kFresh;
+  std::chrono::milliseconds join_listen{1000};
+  std::chrono::milliseconds join_period{200};  ///< JOIN re-sent this often until admitted
+  /// 0: wait forever for admission; else throw TeamTimeout after this long.
+  std::chrono::milliseconds join_timeout{0};
+  /// On exclusion (the team considered this robot gone): rejoin instead of throwing TeamExcluded.
+  bool rejoin_on_exclusion = false;
+  /// Tasks come from offerTask() (ROS task topic) instead of the scenario's list and generator.
+  bool external_tasks = false;
+  /// External tasks: before step 0 the relay waits up to this long for a first offered task and
+  /// then task_settle more, so that tasks starting at 0 join at 0.
+  std::chrono::milliseconds external_start_wait{0};
+  std::chrono::milliseconds task_settle{500};
+  /// Joining: the robot's current cell (odometry); nullopt while unknown. Required to join.
+  std::function<std::optional<Cell>()> current_cell;
+  /// Called once per step when the step is committed, with the agreed member set.
+  std::function<void(Time, const std::vector<AgentId>&)> on_commit;
+  int die_at_step = -1;  ///< with die_point: debug fault injection
+  DeathPoint die_point = DeathPoint::kNone;
+  /// > 0: at die_at_step / die_point stall this long (no polling, no heartbeats) instead of
+  /// dying: a false suspicion for the others.
+  std::chrono::milliseconds debug_stall{0};
 };
 
 /// What one robot decided at one step (compared against dtpp_run by the tests).
@@ -44,10 +104,36 @@ struct RuntimeStepRecord {
   double expected_pure_reward = 0.0;
   int maxsum_iterations = 0;
   bool digests_agree = true;
-  double step_seconds = 0.0;  ///< barrier to command, wall clock
+  double step_seconds = 0.0;     ///< barrier to command, wall clock
+  std::vector<AgentId> members;  ///< agreed member set V_t
+  int attempts = 1;              ///< times the step's agreement ran (restarts + 1)
+  std::int64_t task_digest = 0;  ///< digests held at the barrier (before the evidence of t - 1)
+  std::int64_t state_digest = 0;
+  int held_back = 0;  ///< actions of the robot's component changed by holdBackMoves
+};
+
+/// Thread-safe summary for heartbeat threads and monitoring.
+struct RuntimeStatus {
+  Time step = 0;
+  std::int8_t phase = 0;  ///< dtpp_lcm::heartbeat_t::PHASE_*
+  Cell cell;
+  bool member = false;  ///< false while joining (then no heartbeats may be sent)
+  int restarts = 0;
+  int rejected_tasks = 0;
+  int protocol_violations = 0;
 };
 
 class TeamTimeout : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+/// The team has dropped this robot (it was considered gone) and rejoin_on_exclusion is off.
+class TeamExcluded : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+/// Debug fault injection fired (RuntimeOptions::die_at_step).
+class RuntimeDeath : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
@@ -62,11 +148,16 @@ class PlannerRuntime {
                  RuntimeOptions runtime = {});
   ~PlannerRuntime();
 
-  /// Runs steps 0 .. steps-1 (commands and waits for each arrival); calls `on_step` per step.
+  /// Runs until step `steps` (commands and waits for each arrival); calls `on_step` per step.
+  /// Throws TeamExcluded, TeamTimeout (joining), RuntimeDeath (debug), TransportError.
   void run(int steps, const std::function<void(const RuntimeStepRecord&)>& on_step = {});
+  /// External task source (any thread): the task is checked and, when this robot is the relay,
+  /// announced to the team. Returns false for a task that fails checkTask().
+  bool offerTask(const TaskSpec& task);
 
-  const TeamState& state() const;
+  const RuntimeTeamState& state() const;
   int digestMismatches() const;
+  RuntimeStatus status() const;
 
  private:
   struct Impl;
