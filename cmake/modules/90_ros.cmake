@@ -12,8 +12,15 @@ endforeach()
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
+  # The step-record reader and offline comparison shared by every rostest checker
+  # (step_checker here, fault_checker in 92_faults, physics_checker in 95_sim_ros).
+  add_library(dtpp_record_check STATIC EXCLUDE_FROM_ALL
+              ${PROJECT_SOURCE_DIR}/test/ros/record_check.cpp)
+  target_include_directories(dtpp_record_check PUBLIC ${PROJECT_SOURCE_DIR}/test/ros)
+  target_link_libraries(dtpp_record_check PUBLIC dtpp_loop gtest
+                        PRIVATE nlohmann_json::nlohmann_json)
   add_executable(step_checker EXCLUDE_FROM_ALL ${PROJECT_SOURCE_DIR}/test/ros/step_checker.cpp)
-  target_link_libraries(step_checker dtpp_ros gtest nlohmann_json::nlohmann_json)
+  target_link_libraries(step_checker dtpp_record_check dtpp_ros gtest)
   add_dependencies(tests step_checker)
   file(GLOB ros_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/ros/*.test)
   foreach(t ${ros_tests})

@@ -24,6 +24,8 @@ foreach(exe fault_checker fuzz_node)
   add_dependencies(${exe} ${PROJECT_NAME}_generate_messages_cpp)
   add_dependencies(tests ${exe})
 endforeach()
+# The record reader and offline comparison shared with the other checkers (90_ros.cmake).
+target_link_libraries(fault_checker dtpp_record_check)
 
 # 90_ros.cmake registers every test/ros/*.test with the planner, simulator and step_checker;
 # ours also need the checker and the fuzz node (or are registered here when 90_ros did not).

@@ -15,7 +15,7 @@ install(TARGETS simulator_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINAT
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   add_executable(physics_checker EXCLUDE_FROM_ALL ${PROJECT_SOURCE_DIR}/test/ros/physics_checker.cpp)
-  target_link_libraries(physics_checker dtpp_ros gtest)
+  target_link_libraries(physics_checker dtpp_record_check dtpp_ros gtest)  # record_check: 90_ros
   add_dependencies(physics_checker ${PROJECT_NAME}_generate_messages_cpp)
   add_dependencies(tests physics_checker)
   # 90_ros.cmake registers every test/ros/*.test (with its own dependencies); add ours to it, or

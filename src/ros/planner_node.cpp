@@ -4,12 +4,16 @@
 #include <dtpp/Task.h>
 #include <nav_msgs/Odometry.h>
 #include <std_msgs/String.h>
+#include <visualization_msgs/MarkerArray.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <fstream>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -19,6 +23,7 @@
 #include "dtpp/ros/conversions.hpp"
 #include "dtpp/ros/param_loader.hpp"
 #include "dtpp/ros/ros_robot_link.hpp"
+#include "dtpp/ros/scene_markers.hpp"
 #include "dtpp/runtime/planner_runtime.hpp"
 
 namespace dtpp {
@@ -96,6 +101,10 @@ class HeartbeatThread {
 
 }  // namespace
 
+std::string plannerTaskMarkerNamespace(const std::string& ns, AgentId robot) {
+  return ns + "/robot_" + std::to_string(robot);
+}
+
 std::int64_t plannerFingerprint(const std::string& scenario_text, std::uint64_t seed,
                                 const std::string& allocator, bool local_resolution,
                                 bool external_tasks) {
@@ -129,6 +138,11 @@ struct PlannerNode::Impl {
   std::unique_ptr<PlannerRuntime> rt;
   std::unique_ptr<HeartbeatThread> heartbeats;
   ros::Publisher steps_pub, status_pub;
+  bool markers = true;
+  bool world_markers = false;
+  ros::Publisher markers_pub;
+  MarkerLayer marker_layer;            // what this planner has shown on /dtpp/markers
+  std::optional<double> marker_yaw;    // heading of the last planned move (kept while idle)
   ros::Subscriber odom_sub, task_sub;  // destroyed before the runtime their callbacks use
 
   Impl(ros::NodeHandle& n, ros::NodeHandle& pn) : nh(n) {
@@ -176,6 +190,11 @@ struct PlannerNode::Impl {
       p.fail("die_point", die_point, "must be start, maxsum, ready, committed or commanded");
     runtime.die_point = runtime.die_at_step >= 0 ? *point : DeathPoint::kNone;
     record_path = p.get<std::string>("record", "");
+    markers = p.get<bool>("markers", true);
+    AgentId lowest = robot_id;
+    for (const AgentSpec& a : scenario.agents) lowest = std::min(lowest, a.id);
+    // One world layer per team: every planner holds the same belief, so the lowest id shows it.
+    world_markers = p.get<bool>("world_markers", robot_id == lowest);
 
     planning = std::make_unique<Momdp>(buildGridMomdp(scenario.world, scenario.model));
     GridModelParams exec = scenario.model;
@@ -200,6 +219,9 @@ struct PlannerNode::Impl {
     link = std::make_unique<RosRobotLink>(nh, robot_id, scenario.cell_size);
     steps_pub = nh.advertise<dtpp::StepRecord>("/dtpp/steps", 100, true);
     status_pub = nh.advertise<std_msgs::String>("/dtpp/planner_status", 100, true);
+    // Latched: rviz or snapshot_node started later get this planner's current picture.
+    if (markers)
+      markers_pub = nh.advertise<visualization_msgs::MarkerArray>("/dtpp/markers", 10, true);
 
     const std::string ns = "/robot_" + std::to_string(robot_id);
     odom_sub = nh.subscribe(ns + "/odom", 5, &Impl::onOdom, this);
@@ -266,7 +288,36 @@ struct PlannerNode::Impl {
     return j;
   }
 
+  // This planner's share of the scene at step t (called on the planning thread right after the
+  // commit, so rt->state() is the state of step t). publish() only queues the message.
+  void publishMarkers(const RuntimeStepRecord& r, const std::vector<double>& belief,
+                      const ros::Time& stamp) {
+    LiveRobot self;
+    self.id = robot_id;
+    self.cell = r.cell;
+    self.commitment = r.commitment;
+    const Cell target = actionTarget(r.cell, r.action);
+    if (target != r.cell && scenario.world.inside(target)) {
+      self.next_cell = target;
+      marker_yaw = std::atan2(target.y - r.cell.y, target.x - r.cell.x);
+    }
+    self.yaw = marker_yaw;
+    const GridSceneState scene =
+        liveSceneState(scenario, belief, {self}, taskViews(rt->state().book().tasks(), r.t), r.t);
+    std::set<SceneLayer> layers{SceneLayer::kRobots, SceneLayer::kTasks};
+    if (world_markers) layers.insert(SceneLayer::kWorld);
+    std::vector<SceneMarker> shown = sceneLayerMarkers(scene, layers);
+    // Every planner shows the (same) tasks; per-robot namespaces keep one planner's updates and
+    // DELETEs from touching another's. Robot markers are per robot already (id or ns robot_<id>).
+    for (SceneMarker& m : shown)
+      if (layerOfNamespace(m.ns) == SceneLayer::kTasks)
+        m.ns = plannerTaskMarkerNamespace(m.ns, robot_id);
+    markers_pub.publish(marker_layer.update(shown, stamp));
+  }
+
   void publish(const RuntimeStepRecord& r, std::ofstream& record) {
+    const std::vector<double> belief =
+        beliefMarginals(rt->state().belief(), scenario.world.numUncertain());
     dtpp::StepRecord m;
     m.header.stamp = ros::Time::now();
     m.header.frame_id = "map";
@@ -281,6 +332,13 @@ struct PlannerNode::Impl {
     m.digests_agree = r.digests_agree;
     m.step_seconds = r.step_seconds;
     steps_pub.publish(m);
+    if (markers) {
+      try {
+        publishMarkers(r, belief, m.header.stamp);
+      } catch (const std::exception& e) {  // a picture must never stop the team
+        ROS_WARN_THROTTLE(5.0, "planner %d: no markers for step %d: %s", robot_id, r.t, e.what());
+      }
+    }
     const nlohmann::json status = statusJson(&r, false);
     std_msgs::String s;
     s.data = status.dump();
@@ -297,6 +355,7 @@ struct PlannerNode::Impl {
                           {"step_seconds", r.step_seconds},
                           {"members", r.members},
                           {"attempts", r.attempts},
+                          {"belief", belief},
                           {"transport", status["transport"]}};
       record << line.dump() << "\n" << std::flush;
     }
@@ -305,8 +364,12 @@ struct PlannerNode::Impl {
   int run() {
     std::ofstream record;
     if (!record_path.empty()) record.open(record_path);
-    ROS_INFO("planner %d: %zu robots, %d steps, LCM %s%s", robot_id, scenario.agents.size(), steps,
-             transport->effectiveUrl().c_str(), runtime.external_tasks ? ", external tasks" : "");
+    ROS_INFO("planner %d: %zu robots, %d steps, LCM %s%s%s", robot_id, scenario.agents.size(),
+             steps, transport->effectiveUrl().c_str(),
+             runtime.external_tasks ? ", external tasks" : "",
+             !markers        ? ", no markers"
+             : world_markers ? ", markers with the world layer"
+                             : "");
     rt->run(steps, [&](const RuntimeStepRecord& r) {
       publish(r, record);
       if (r.attempts > 1 || r.members.size() != scenario.agents.size())

@@ -13,25 +13,21 @@
 #include <set>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "dtpp/comm/memory_transport.hpp"
+#include "dtpp/core/scenario_models.hpp"
 #include "dtpp/core/task_synthesis.hpp"
 #include "dtpp/runtime/planner_runtime.hpp"
 
 namespace dtpp::test {
 
-struct Models {
+/// A scenario with its planning and execution models.
+struct Models : ScenarioModels {
   Scenario scenario;
-  Momdp planning, execution;
-  explicit Models(const std::string& path)
-      : scenario(loadScenario(path)),
-        planning(buildGridMomdp(scenario.world, scenario.model)),
-        execution(buildGridMomdp(scenario.world, [&] {
-          GridModelParams p = scenario.model;
-          p.move_failure_probability = 0.0;
-          return p;
-        }())) {}
+  explicit Models(const std::string& path) : Models(loadScenario(path)) {}
+  explicit Models(Scenario s) : ScenarioModels(s), scenario(std::move(s)) {}
 };
 
 using Records = std::map<std::pair<Time, AgentId>, RuntimeStepRecord>;
@@ -154,6 +150,8 @@ class TeamWorld {
   int commands_from_dead_ = 0;
 };
 
+// Not KinematicRobotLink: the fault tests need every command to pass through TeamWorld (commands
+// of killed robots are counted, arrivals are held back by step_time, the true cells recorded).
 class TeamLink : public RobotLink {
  public:
   TeamLink(TeamWorld& world, AgentId id) : world_(world), id_(id) {}

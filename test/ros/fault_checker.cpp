@@ -18,14 +18,14 @@
 #include <ros/ros.h>
 #include <std_msgs/String.h>
 
+#include <algorithm>
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <set>
 
 #include "dtpp/comm/team_channel.hpp"
-#include "dtpp/core/loop/closed_loop.hpp"
-#include "dtpp/core/task_synthesis.hpp"
+#include "record_check.hpp"
 
 namespace {
 
@@ -198,37 +198,20 @@ TEST(FaultChecker, TeamSurvivesAgreesAndNeverCollides) {
   }
 
   if (exact) {
-    const dtpp::Momdp planning = dtpp::buildGridMomdp(sc.world, sc.model);
-    dtpp::GridModelParams exec = sc.model;
-    exec.move_failure_probability = 0.0;
-    const dtpp::Momdp execution = dtpp::buildGridMomdp(sc.world, exec);
-    dtpp::PolicyLibrary library(planning, sc.world, dtpp::synthesisOptions(sc.planner));
-    dtpp::ClosedLoopOptions opt;
-    opt.seed = static_cast<std::uint64_t>(seed);
-    opt.planner = dtpp::plannerOptions(sc.planner);
-    dtpp::ClosedLoop loop(sc, planning, execution, library, opt);
-    int compared = 0;
-    loop.run(steps, [&](const dtpp::TraceStep& r) {
-      for (const dtpp::TraceRobot& robot : r.robots) {
-        auto it = g_records.find({r.t, robot.id});
-        if (it == g_records.end()) {
-          ADD_FAILURE() << "no record t=" << r.t << " robot " << robot.id;
-          continue;
-        }
-        const dtpp::StepRecord& got = it->second;
-        EXPECT_EQ(got.cell.x, robot.cell.x) << "t=" << r.t << " robot " << robot.id;
-        EXPECT_EQ(got.cell.y, robot.cell.y) << "t=" << r.t << " robot " << robot.id;
-        EXPECT_EQ(got.committed, robot.commitment.has_value())
-            << "t=" << r.t << " robot " << robot.id;
-        if (robot.commitment) {
-          EXPECT_EQ(got.commitment, *robot.commitment) << "t=" << r.t;
-        }
-        EXPECT_EQ(got.action, dtpp::gridActionName(robot.next_action)) << "t=" << r.t;
-        EXPECT_EQ(got.expected_pure_reward, r.expected_pure_reward) << "t=" << r.t;
-        ++compared;
-      }
-    });
-    EXPECT_EQ(compared, static_cast<int>((steps + 1) * sc.agents.size()));
+    dtpp::test::RecordedDecisions recorded;
+    for (const auto& [key, m] : g_records) {
+      dtpp::test::RecordedDecision& d = recorded[key];
+      d.cell = {m.cell.x, m.cell.y};
+      if (m.committed) d.commitment = m.commitment;
+      d.action = m.action;
+      d.expected_pure_reward = m.expected_pure_reward;
+      d.digests_agree = m.digests_agree;
+    }
+    // Agreement is asserted above on every planner's status, step by step.
+    dtpp::test::OfflineCompareOptions compare;
+    compare.check_digests = false;
+    dtpp::test::expectOfflineDecisions(sc, static_cast<std::uint64_t>(seed), steps, recorded,
+                                       compare);
   }
 }
 

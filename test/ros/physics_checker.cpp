@@ -17,27 +17,11 @@
 #include <ros/ros.h>
 
 #include <cstdio>
-#include <fstream>
-#include <map>
 #include <mutex>
-#include <nlohmann/json.hpp>
-#include <optional>
-#include <sstream>
 
-#include "dtpp/core/loop/closed_loop.hpp"
-#include "dtpp/core/scenario_models.hpp"
-#include "dtpp/core/task_synthesis.hpp"
+#include "record_check.hpp"
 
 namespace {
-
-struct Record {
-  int x = 0, y = 0;
-  bool committed = false;
-  int commitment = 0;
-  std::string action;
-  double expected_pure_reward = 0.0;
-  bool digests_agree = false;
-};
 
 // A step completion as the checker saw it: when it arrived and its simulated time.
 struct Completion {
@@ -56,43 +40,12 @@ struct Live {
 };
 
 Live g_live;
-std::map<std::pair<int, int>, Record> g_records;  // (step, robot)
+dtpp::test::RecordedDecisions g_records;
 dtpp::Scenario g_scenario;
 int g_seed = 1, g_steps = 10;
 double g_min_rtf = 1.0, g_max_violation = 0.05;
 bool g_complete = false;
 double g_collect_wall = 0.0;
-
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  std::string item;
-  while (std::getline(in, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
-// Reads all complete lines of the record files; a planner writes them as it goes.
-void readRecords(const std::vector<std::string>& files) {
-  g_records.clear();
-  for (const std::string& f : files) {
-    std::ifstream in(f);
-    std::string line;
-    while (std::getline(in, line)) {
-      const auto j = nlohmann::json::parse(line, nullptr, false);
-      if (j.is_discarded() || !j.contains("robot") || !j.contains("t")) continue;
-      Record r;
-      r.x = j["cell"][0];
-      r.y = j["cell"][1];
-      r.committed = !j["commitment"].is_null();
-      if (r.committed) r.commitment = j["commitment"];
-      r.action = j["action"];
-      r.expected_pure_reward = j["expected_pure_reward"];
-      r.digests_agree = j["digests_agree"];
-      g_records[{j["t"].get<int>(), j["robot"].get<int>()}] = r;
-    }
-  }
-}
 
 void onContact(const dtpp::Contact::ConstPtr& m) {
   std::lock_guard<std::mutex> lock(g_live.mutex);
@@ -131,10 +84,11 @@ class SegwayPhysics : public testing::Test {
     const ros::WallTime start = ros::WallTime::now();
     const ros::WallTime deadline = start + ros::WallDuration(timeout);
     ros::WallTime next_read = start;
+    const std::vector<std::string> files = dtpp::test::splitList(records);
     while (ros::ok() && ros::WallTime::now() < deadline) {
       ros::spinOnce();
       if (ros::WallTime::now() >= next_read) {
-        readRecords(split(records));
+        g_records = dtpp::test::readRecordFiles(files);
         next_read = ros::WallTime::now() + ros::WallDuration(0.2);
         std::lock_guard<std::mutex> lock(g_live.mutex);
         if (g_records.size() >= expected && g_live.summary.steps_completed >= g_steps) {
@@ -160,32 +114,10 @@ class SegwayPhysics : public testing::Test {
 };
 
 TEST_F(SegwayPhysics, DecisionsEqualTheOfflineLoop) {
-  const dtpp::Scenario& sc = g_scenario;
-  const dtpp::ScenarioModels models(sc);
-  dtpp::PolicyLibrary library(models.planning, sc.world, dtpp::synthesisOptions(sc.planner));
-  dtpp::ClosedLoopOptions opt;
-  opt.seed = static_cast<std::uint64_t>(g_seed);
-  opt.planner = dtpp::plannerOptions(sc.planner);
-  dtpp::ClosedLoop loop(sc, models.planning, models.execution, library, opt);
-  int compared = 0;
-  const dtpp::EpisodeSummary episode = loop.run(g_steps, [&](const dtpp::TraceStep& r) {
-    for (const dtpp::TraceRobot& robot : r.robots) {
-      const Record& got = g_records.at({r.t, robot.id});
-      EXPECT_EQ(got.x, robot.cell.x) << "t=" << r.t << " robot " << robot.id;
-      EXPECT_EQ(got.y, robot.cell.y) << "t=" << r.t << " robot " << robot.id;
-      EXPECT_EQ(got.committed, robot.commitment.has_value())
-          << "t=" << r.t << " robot " << robot.id;
-      if (robot.commitment) {
-        EXPECT_EQ(got.commitment, *robot.commitment) << "t=" << r.t;
-      }
-      EXPECT_EQ(got.action, dtpp::gridActionName(robot.next_action))
-          << "t=" << r.t << " robot " << robot.id;
-      EXPECT_EQ(got.expected_pure_reward, r.expected_pure_reward) << "t=" << r.t;
-      EXPECT_TRUE(got.digests_agree) << "t=" << r.t << " robot " << robot.id;
-      ++compared;
-    }
-  });
-  EXPECT_EQ(compared, static_cast<int>((g_steps + 1) * sc.agents.size()));
+  const dtpp::EpisodeSummary episode =
+      dtpp::test::expectOfflineDecisions(g_scenario, static_cast<std::uint64_t>(g_seed), g_steps,
+                                         g_records)
+          .episode;
   std::printf("segway_physics: the team (= dtpp_run) saw %d tasks, paid %d, collected %.1f\n",
               episode.tasks_seen, episode.tasks_paid, episode.collected_reward);
 }

@@ -1,0 +1,87 @@
+#include "record_check.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "dtpp/core/scenario_models.hpp"
+#include "dtpp/core/task_synthesis.hpp"
+
+namespace dtpp::test {
+
+std::vector<std::string> splitList(const std::string& comma_separated) {
+  std::vector<std::string> out;
+  std::stringstream in(comma_separated);
+  std::string item;
+  while (std::getline(in, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+RecordedDecisions readRecordFiles(const std::vector<std::string>& files) {
+  RecordedDecisions out;
+  for (const std::string& f : files) {
+    std::ifstream in(f);
+    std::string line;
+    while (std::getline(in, line)) {
+      const auto j = nlohmann::json::parse(line, nullptr, false);
+      if (j.is_discarded() || !j.contains("robot") || !j.contains("t")) continue;
+      try {
+        RecordedDecision r;
+        r.cell = {j.at("cell").at(0).get<int>(), j.at("cell").at(1).get<int>()};
+        if (!j.at("commitment").is_null()) r.commitment = j.at("commitment").get<TaskId>();
+        r.action = j.at("action").get<std::string>();
+        r.expected_pure_reward = j.at("expected_pure_reward").get<double>();
+        r.digests_agree = j.at("digests_agree").get<bool>();
+        if (j.contains("belief")) r.belief = j.at("belief").get<std::vector<double>>();
+        out[{j.at("t").get<Time>(), j.at("robot").get<AgentId>()}] = r;
+      } catch (const nlohmann::json::exception&) {
+        continue;  // not a step record
+      }
+    }
+  }
+  return out;
+}
+
+OfflineComparison expectOfflineDecisions(const Scenario& sc, std::uint64_t seed, int steps,
+                                         const RecordedDecisions& recorded,
+                                         const OfflineCompareOptions& options) {
+  const ScenarioModels models(sc);
+  PolicyLibrary library(models.planning, sc.world, synthesisOptions(sc.planner));
+  ClosedLoopOptions opt;
+  opt.seed = seed;
+  opt.planner = plannerOptions(sc.planner);
+  ClosedLoop loop(sc, models.planning, models.execution, library, opt);
+  OfflineComparison out;
+  out.episode = loop.run(steps, [&](const TraceStep& r) {
+    for (const TraceRobot& robot : r.robots) {
+      auto it = recorded.find({r.t, robot.id});
+      if (it == recorded.end()) {
+        ADD_FAILURE() << "no record t=" << r.t << " robot " << robot.id;
+        continue;
+      }
+      const RecordedDecision& got = it->second;
+      EXPECT_EQ(got.cell.x, robot.cell.x) << "t=" << r.t << " robot " << robot.id;
+      EXPECT_EQ(got.cell.y, robot.cell.y) << "t=" << r.t << " robot " << robot.id;
+      EXPECT_EQ(got.commitment.has_value(), robot.commitment.has_value())
+          << "t=" << r.t << " robot " << robot.id;
+      if (got.commitment && robot.commitment) {
+        EXPECT_EQ(*got.commitment, *robot.commitment) << "t=" << r.t << " robot " << robot.id;
+      }
+      EXPECT_EQ(got.action, gridActionName(robot.next_action))
+          << "t=" << r.t << " robot " << robot.id;
+      EXPECT_EQ(got.expected_pure_reward, r.expected_pure_reward) << "t=" << r.t;
+      if (options.check_digests) {
+        EXPECT_TRUE(got.digests_agree) << "t=" << r.t << " robot " << robot.id;
+      }
+      ++out.compared;
+    }
+  });
+  EXPECT_EQ(out.compared, static_cast<int>((steps + 1) * sc.agents.size()))
+      << "decisions compared with dtpp_run";
+  return out;
+}
+
+}  // namespace dtpp::test
