@@ -4,12 +4,13 @@
 //  2. real-time factor (simulated seconds per wall second) of PhysicsWorld with 3 and 10 robots,
 //     Segways (MPC) and turtlebots (PID), each robot driving back and forth along its own row.
 // Targets (issue 7): MPC median < 5 ms at 20 Hz; simulator >= 10x real time for 3 robots.
-// Run: bench_sim [--sim-seconds 20] [--route-legs 16]
+// Run: bench_sim [--sim-seconds 20] [--route-legs 16] [--backends slsqp ipopt]
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
+#include <string>
 #include <vector>
 
 #include "dtpp/sim/physics_world.hpp"
@@ -50,9 +51,10 @@ std::vector<Cell> route(int legs) {
   return r;
 }
 
-void benchMpc(int horizon, int legs) {
+void benchMpc(MpcQpBackend backend, int horizon, int legs) {
   const M model;
   SegwayMpcParams p;
+  p.backend = backend;
   p.horizon = horizon;
   p.min_terminal_horizon = std::min(p.min_terminal_horizon, horizon);
   SegwayMpc mpc(model, p);
@@ -81,17 +83,19 @@ void benchMpc(int horizon, int legs) {
       if (cmd.terminal_box.contains(x.head<2>())) break;
     }
   }
-  std::printf("| %3d | %5zu | %6.2f | %6.2f | %6.2f | %6.2f | %5.2f | %ld | %.3f |\n", horizon,
-              wall.size(), 1e3 * quantile(wall, 0.5), 1e3 * quantile(wall, 0.99),
-              1e3 * quantile(cpu, 0.5), 1e3 * quantile(cpu, 0.99),
+  std::printf("| %s | %3d | %5zu | %6.2f | %6.2f | %6.2f | %6.2f | %5.2f | %ld | %.3f |\n",
+              mpcQpBackendName(backend), horizon, wall.size(), 1e3 * quantile(wall, 0.5),
+              1e3 * quantile(wall, 0.99), 1e3 * quantile(cpu, 0.5), 1e3 * quantile(cpu, 0.99),
               static_cast<double>(iterations) / wall.size(), fallback, violation);
 }
 
-void benchWorld(RobotKind kind, int robots, double sim_seconds) {
+void benchWorld(RobotKind kind, MpcQpBackend backend, int robots, double sim_seconds) {
   GridDescription g;
   g.width = 10;
   g.height = robots;
-  PhysicsWorld w(g, PhysicsWorldParams(), SegwayConfig(), TurtlebotConfig());
+  SegwayConfig segway;
+  segway.mpc.backend = backend;
+  PhysicsWorld w(g, PhysicsWorldParams(), segway, TurtlebotConfig());
   std::vector<int> x(robots, 0), dir(robots, 1);
   for (int i = 0; i < robots; ++i) {
     w.addRobot(kind, i, {0, i});
@@ -121,9 +125,10 @@ void benchWorld(RobotKind kind, int robots, double sim_seconds) {
     mpc += w.robotStats(i).mpc_total_solve_seconds;
     viol = std::max(viol, w.robotStats(i).max_state_box_violation);
   }
-  std::printf("| %-9s | %2d | %5.1f | %7.2f | %6.2f | %6.2f | %6.2f | %4ld | %ld | %.3f |\n",
-              kind == RobotKind::kSegway ? "Segway" : "turtlebot", robots, sim_seconds, wall,
-              sim_seconds / wall, sim_seconds / cpu, sim_seconds / std::max(1e-9, wall - mpc),
+  std::printf("| %-9s | %s | %2d | %5.1f | %7.2f | %6.2f | %6.2f | %6.2f | %4ld | %ld | %.3f |\n",
+              kind == RobotKind::kSegway ? "Segway" : "turtlebot",
+              kind == RobotKind::kSegway ? mpcQpBackendName(backend) : "-", robots, sim_seconds,
+              wall, sim_seconds / wall, sim_seconds / cpu, sim_seconds / std::max(1e-9, wall - mpc),
               moves,
               w.contactOnsetCount(ContactKind::kRobotRobot) +
                   w.contactOnsetCount(ContactKind::kRobotObstacle),
@@ -141,22 +146,31 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_option("--route-legs", legs, "Moves per MPC timing run")->check(CLI::PositiveNumber);
   app.add_option("--horizons", horizons, "MPC horizons to time")->check(CLI::Range(2, 400));
+  std::vector<std::string> backend_names = {"slsqp", "ipopt"};
+  app.add_option("--backends", backend_names, "MPC QP back ends to compare, in this order")
+      ->check(CLI::IsMember({"slsqp", "ipopt"}));
   CLI11_PARSE(app, argc, argv);
+  std::vector<MpcQpBackend> backends;
+  for (const std::string& b : backend_names)
+    backends.push_back(b == "slsqp" ? MpcQpBackend::kSlsqp : MpcQpBackend::kIpopt);
 
   std::printf("## MPC step time vs horizon (20 Hz, reduced-model plant, %d moves)\n\n", legs);
   std::printf(
-      "| N | steps | wall median ms | wall p99 ms | CPU median ms | CPU p99 ms | "
-      "Ipopt it/step | fallbacks | max C violation m |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|\n");
-  for (int n : horizons) benchMpc(n, legs);
+      "| QP | N | steps | wall median ms | wall p99 ms | CPU median ms | CPU p99 ms | "
+      "solver it/step | fallbacks | max C violation m |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  for (int n : horizons) {
+    for (MpcQpBackend b : backends) benchMpc(b, n, legs);  // side by side, same load
+  }
 
   std::printf("\n## Simulator real-time factor (physics dt 1 ms, dWorldStep)\n\n");
   std::printf(
-      "| robots | n | sim s | wall s | RTF wall | RTF CPU | RTF excl. MPC | moves | "
+      "| robots | QP | n | sim s | wall s | RTF wall | RTF CPU | RTF excl. MPC | moves | "
       "contacts | max C violation m |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
-  for (RobotKind k : {RobotKind::kTurtlebot, RobotKind::kSegway}) {
-    for (int n : {3, 10}) benchWorld(k, n, sim_seconds);
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (int n : {3, 10}) benchWorld(RobotKind::kTurtlebot, MpcQpBackend::kSlsqp, n, sim_seconds);
+  for (int n : {3, 10}) {
+    for (MpcQpBackend b : backends) benchWorld(RobotKind::kSegway, b, n, sim_seconds);
   }
   return 0;
 }

@@ -50,9 +50,15 @@ mpc:
   min_terminal_horizon: 2
   box_penalty_l1: 10000.0     # soft position boxes (exact penalty); 0 and 0 = hard boxes
   box_penalty_l2: 10000.0
+  qp_solver: slsqp            # slsqp: condensed QP, NLopt SLSQP + working-set screening; ipopt: sparse QP
   sqp_iterations: 1           # 1 = real-time iteration about the shifted previous plan
   fallback_plan_steps: 10     # failed solve: shifted previous plan for up to this many steps
-  qp:
+  slsqp:                      # qp_solver: slsqp
+    max_rounds: 12            # screening rounds (one SLSQP run each) before the solve fails
+    max_evaluations: 30       # SLSQP evaluations per round (deterministic bound on the solve)
+    tolerance: 1.0e-10        # relative tolerance on objective and point
+    feasibility: 1.0e-6       # a row off by more than this is violated
+  qp:                         # qp_solver: ipopt
     max_iterations: 100       # Ipopt iterations per QP (deterministic bound on the solve)
     tolerance: 1.0e-6
     max_cpu_time: 0.0         # wall-clock cap [s]; 0 = off (keeps runs deterministic)

@@ -44,6 +44,18 @@ class Section {
     YAML::Node n = take(key);
     if (n) *out = scalar<bool>(n, key);
   }
+  // A string that must be one of `choices`; returns the index chosen, or -1 when absent.
+  int choice(const std::string& key, const std::vector<std::string>& choices) {
+    YAML::Node n = take(key);
+    if (!n) return -1;
+    const std::string v = scalar<std::string>(n, key);
+    for (size_t i = 0; i < choices.size(); ++i) {
+      if (v == choices[i]) return static_cast<int>(i);
+    }
+    std::string all;
+    for (const std::string& c : choices) all += (all.empty() ? "" : " or ") + c;
+    throw InputError(file_, full(key), text(n), "must be " + all);
+  }
   template <size_t N>
   void array(const std::string& key, std::array<double, N>* out,
              const std::function<bool(double)>& ok = nullptr, const char* what = "") {
@@ -185,6 +197,8 @@ SegwayConfig parseSegwayConfig(const std::string& yaml_text, const std::string& 
     s.integer(
         "min_terminal_horizon", &m.min_terminal_horizon, [](int v) { return v >= 1; },
         "must be >= 1");
+    const int backend = s.choice("qp_solver", {"slsqp", "ipopt"});
+    if (backend >= 0) m.backend = backend == 0 ? MpcQpBackend::kSlsqp : MpcQpBackend::kIpopt;
     s.integer(
         "sqp_iterations", &m.sqp_iterations, [](int v) { return v >= 1 && v <= 20; },
         "must be in [1, 20]");
@@ -202,6 +216,17 @@ SegwayConfig parseSegwayConfig(const std::string& yaml_text, const std::string& 
       q.finish();
     }
     {
+      Section q = s.sub("slsqp");
+      q.integer(
+          "max_rounds", &m.slsqp.max_rounds, [](int v) { return v >= 1; }, "must be >= 1");
+      q.integer(
+          "max_evaluations", &m.slsqp.max_evaluations, [](int v) { return v >= 2; },
+          "must be >= 2");
+      q.number("tolerance", &m.slsqp.tolerance, kPositive, "must be > 0");
+      q.number("feasibility", &m.slsqp.feasibility, kPositive, "must be > 0");
+      q.finish();
+    }
+    {
       Section b = s.sub("balance");
       std::array<double, 5> q{};
       for (int i = 0; i < 5; ++i) q[i] = m.balance.Q[i];
@@ -211,6 +236,10 @@ SegwayConfig parseSegwayConfig(const std::string& yaml_text, const std::string& 
       b.finish();
     }
     s.finish();
+    if (m.backend == MpcQpBackend::kSlsqp && m.box_penalty_l1 > 0.0 && !(m.box_penalty_l2 > 0.0)) {
+      throw InputError(source, "mpc.box_penalty_l2", std::to_string(m.box_penalty_l2),
+                       "must be > 0 with soft boxes and qp_solver slsqp");
+    }
     if (m.min_terminal_horizon > m.horizon) {
       throw InputError(source, "mpc.min_terminal_horizon", std::to_string(m.min_terminal_horizon),
                        "must not exceed mpc.horizon");

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "dtpp/sim/discretization.hpp"
@@ -18,6 +19,10 @@ const char* mpcStatusName(MpcStatus s) {
       return "balance";
   }
   return "?";
+}
+
+const char* mpcQpBackendName(MpcQpBackend b) {
+  return b == MpcQpBackend::kSlsqp ? "slsqp" : "ipopt";
 }
 
 namespace {
@@ -45,13 +50,18 @@ SegwayMpc::SegwayMpc(const SegwayModel& model, const SegwayMpcParams& params)
       params_(params),
       solver_(params.qp),
       balance_(model, params.balance, params.dt, params.input_limit),
-      n_term_(params.horizon) {
+      n_term_(params.horizon),
+      slsqp_(params.slsqp) {
   if (params.horizon < 2) throw std::invalid_argument("SegwayMpc: horizon must be >= 2");
   if (!(params.dt > 0.0)) throw std::invalid_argument("SegwayMpc: dt must be > 0");
   if (!(params.input_limit > 0.0)) throw std::invalid_argument("SegwayMpc: input_limit <= 0");
   if (params.sqp_iterations < 1) throw std::invalid_argument("SegwayMpc: sqp_iterations < 1");
   if (params.min_terminal_horizon < 1 || params.min_terminal_horizon > params.horizon) {
     throw std::invalid_argument("SegwayMpc: min_terminal_horizon outside [1, horizon]");
+  }
+  const bool soft = params.box_penalty_l1 > 0.0 || params.box_penalty_l2 > 0.0;
+  if (params.backend == MpcQpBackend::kSlsqp && soft && !(params.box_penalty_l2 > 0.0)) {
+    throw std::invalid_argument("SegwayMpc: the slsqp back end needs box_penalty_l2 > 0");
   }
 }
 
@@ -71,6 +81,8 @@ void SegwayMpc::reset() {
   plan_age_ = 0;
   balancing_ = false;
   have_warm_ = false;
+  warm_u_.resize(0);
+  warm_rows_.clear();
   u_prev_.setZero();
   n_term_ = params_.horizon;
 }
@@ -189,6 +201,11 @@ void SegwayMpc::buildQp(const M::State& x0, int n_term) {
 }
 
 bool SegwayMpc::solveOnce(const M::State& x0, int n_term, MpcStepResult* out) {
+  return params_.backend == MpcQpBackend::kSlsqp ? solveCondensed(x0, n_term, out)
+                                                 : solveSparse(x0, n_term, out);
+}
+
+bool SegwayMpc::solveSparse(const M::State& x0, int n_term, MpcStepResult* out) {
   buildQp(x0, n_term);
   if (have_warm_) warm_.z.segment<kNx>(0) = x0;
   const QpResult r = solver_.solve(qp_, have_warm_ ? &warm_ : nullptr);
@@ -203,6 +220,141 @@ bool SegwayMpc::solveOnce(const M::State& x0, int n_term, MpcStepResult* out) {
   for (int k = 0; k < N; ++k) plan_u_[k] = r.solution.z.segment<kNu>(u0 + kNu * k);
   warm_ = r.solution;
   have_warm_ = true;
+  return true;
+}
+
+void SegwayMpc::shiftWarmStart() {
+  const int N = params_.horizon;
+  if (params_.backend == MpcQpBackend::kSlsqp) {
+    shiftBlocks(&warm_u_, 0, N, kNu);
+    // Row ids: x_k entry i is kNx (k - 1) + i, input j of stage k is kNx N + kNu k + j.
+    std::vector<int> shifted;
+    for (int r : warm_rows_) {
+      const int back = r < kNx * N ? kNx : kNu;
+      const int first = r < kNx * N ? 0 : kNx * N;
+      if (r - back >= first) shifted.push_back(r - back);
+    }
+    warm_rows_ = shifted;
+    return;
+  }
+  shiftBlocks(&warm_.z, 0, N + 1, kNx);
+  shiftBlocks(&warm_.z, kNx * (N + 1), N, kNu);
+  shiftBlocks(&warm_.bound_lower, 0, N + 1, kNx);
+  shiftBlocks(&warm_.bound_lower, kNx * (N + 1), N, kNu);
+  shiftBlocks(&warm_.bound_upper, 0, N + 1, kNx);
+  shiftBlocks(&warm_.bound_upper, kNx * (N + 1), N, kNu);
+  shiftBlocks(&warm_.lambda, 0, N, kNx);
+  if (warm_.z.size() > kNx * (N + 1) + kNu * N) {  // soft boxes: slacks and their rows
+    const int s0 = kNx * (N + 1) + kNu * N;
+    shiftBlocks(&warm_.z, s0, N, 1);
+    shiftBlocks(&warm_.bound_lower, s0, N, 1);
+    shiftBlocks(&warm_.bound_upper, s0, N, 1);
+    shiftBlocks(&warm_.lambda, kNx * N, N, 4);
+  }
+}
+
+void SegwayMpc::buildCondensedQp(const M::State& x0, int n_term) {
+  const int N = params_.horizon;
+  const int n = kNu * N;
+  const bool soft = params_.box_penalty_l1 > 0.0 || params_.box_penalty_l2 > 0.0;
+  const double psi_eq = model_.equilibriumPitch();
+  const double inf = std::numeric_limits<double>::infinity();
+  CondensedQp& qp = cqp_;
+  qp.S.setZero(kNx * N, n);
+  qp.s.resize(kNx * N);
+  qp.H.setZero(n, n);
+  qp.f.setZero(n);
+  qp.x_lo.resize(kNx * N);
+  qp.x_hi.resize(kNx * N);
+  qp.x_group.assign(kNx * N, -1);
+  qp.groups.assign(soft ? N : 0, SoftGroup{params_.box_penalty_l1, params_.box_penalty_l2});
+  qp.u_lo.setConstant(n, -params_.input_limit);
+  qp.u_hi.setConstant(n, params_.input_limit);
+
+  M::State x_goal = M::State::Zero();
+  x_goal[M::kX] = command_.waypoint.x();
+  x_goal[M::kY] = command_.waypoint.y();
+  x_goal[M::kPsi] = psi_eq;
+  const Box2 stage = command_.state_box.shrunk(params_.box_tightening);
+  const Box2 terminal = command_.terminal_box.shrunk(params_.box_tightening);
+  const int other[4] = {M::kV, M::kThetaDot, M::kPsi, M::kPsiDot};
+
+  // Forward elimination x_{k+1} = Ad_k x_k + Bd_k u_k + cd_k: only the first kNu k columns of
+  // S_k are non-zero, which the block products exploit.
+  Eigen::Matrix<double, kNx, Eigen::Dynamic> Sk =
+      Eigen::Matrix<double, kNx, Eigen::Dynamic>::Zero(kNx, n);
+  M::State sk = x0;
+  for (int k = 0; k < N; ++k) {
+    M::StateMatrix A, Ad;
+    M::InputMatrix B, Bd;
+    M::State c, cd;
+    model_.linearize(lin_x_[k], lin_u_[k], &A, &B, &c);
+    zohDiscretize<kNx, kNu>(A, B, c, params_.dt, &Ad, &Bd, &cd);
+    const int cols = kNu * k;
+    if (cols > 0) Sk.leftCols(cols) = (Ad * Sk.leftCols(cols)).eval();
+    Sk.middleCols<kNu>(cols) = Bd;
+    sk = Ad * sk + cd;
+    const int used = cols + kNu;
+    const int row = kNx * k;  // rows of x_{k+1}
+    qp.S.block(row, 0, kNx, used) = Sk.leftCols(used);
+    qp.s.segment<kNx>(row) = sk;
+
+    // Cost (x - x_g)' Q (x - x_g) of x_{k+1}: H += S' 2Q S, f += S' 2Q (s - x_g).
+    const std::array<double, 7>& Qk = k + 1 >= n_term ? params_.Qf : params_.Q;
+    Eigen::Matrix<double, kNx, 1> q2;
+    for (int i = 0; i < kNx; ++i) q2[i] = 2.0 * Qk[i];
+    const Eigen::MatrixXd QS = q2.asDiagonal() * Sk.leftCols(used);
+    qp.H.topLeftCorner(used, used).noalias() += Sk.leftCols(used).transpose() * QS;
+    qp.f.head(used).noalias() += QS.transpose() * (sk - x_goal);
+
+    // Bounds of x_{k+1}.
+    const Box2& box = k + 1 >= n_term ? terminal : stage;
+    qp.x_lo[row + M::kX] = box.x_min;
+    qp.x_hi[row + M::kX] = box.x_max;
+    qp.x_lo[row + M::kY] = box.y_min;
+    qp.x_hi[row + M::kY] = box.y_max;
+    if (soft) qp.x_group[row + M::kX] = qp.x_group[row + M::kY] = k;
+    qp.x_lo[row + M::kTheta] = -inf;
+    qp.x_hi[row + M::kTheta] = inf;
+    for (int j = 0; j < 4; ++j) {
+      const double centre = other[j] == M::kPsi ? psi_eq : 0.0;
+      const double half = std::max(0.0, params_.state_bounds[j] - params_.bound_tightening[j]);
+      qp.x_lo[row + other[j]] = centre - half;
+      qp.x_hi[row + other[j]] = centre + half;
+    }
+  }
+  // Input terms: R, the two-wheel difference and the rate penalty (same P as buildQp).
+  for (int k = 0; k < N; ++k) {
+    const int rate_terms = (k < N - 1) ? 2 : 1;
+    const int i1 = kNu * k, i2 = i1 + 1;
+    qp.H(i1, i1) += 2.0 * (params_.R[0] + params_.Q_diff + params_.Q_rate * rate_terms);
+    qp.H(i2, i2) += 2.0 * (params_.R[1] + params_.Q_diff + params_.Q_rate * rate_terms);
+    qp.H(i1, i2) -= 2.0 * params_.Q_diff;
+    qp.H(i2, i1) -= 2.0 * params_.Q_diff;
+    if (k > 0) {
+      for (int j : {i1, i2}) {
+        qp.H(j, j - kNu) -= 2.0 * params_.Q_rate;
+        qp.H(j - kNu, j) -= 2.0 * params_.Q_rate;
+      }
+    }
+  }
+  qp.f.head<kNu>() -= 2.0 * params_.Q_rate * u_prev_;
+}
+
+bool SegwayMpc::solveCondensed(const M::State& x0, int n_term, MpcStepResult* out) {
+  buildCondensedQp(x0, n_term);
+  const SlsqpResult r = slsqp_.solve(cqp_, warm_u_, warm_rows_);
+  out->qp_status = r.status;
+  out->qp_iterations += r.evaluations;
+  if (!qpSucceeded(r.status)) return false;
+  const int N = params_.horizon;
+  plan_x_.resize(N + 1);
+  plan_u_.resize(N);
+  plan_x_[0] = x0;
+  for (int k = 1; k <= N; ++k) plan_x_[k] = r.x.segment<kNx>(kNx * (k - 1));
+  for (int k = 0; k < N; ++k) plan_u_[k] = r.u.segment<kNu>(kNu * k);
+  warm_u_ = r.u;
+  warm_rows_ = r.working_set;
   return true;
 }
 
@@ -248,20 +400,7 @@ MpcStepResult SegwayMpc::step(const M::State& x_measured) {
     lin_x_[N] = plan_x_[N];
     for (int k = 0; k + 1 < N; ++k) lin_u_[k] = plan_u_[k + 1];
     lin_u_[N - 1] = plan_u_[N - 1];
-    shiftBlocks(&warm_.z, 0, N + 1, kNx);
-    shiftBlocks(&warm_.z, kNx * (N + 1), N, kNu);
-    shiftBlocks(&warm_.bound_lower, 0, N + 1, kNx);
-    shiftBlocks(&warm_.bound_lower, kNx * (N + 1), N, kNu);
-    shiftBlocks(&warm_.bound_upper, 0, N + 1, kNx);
-    shiftBlocks(&warm_.bound_upper, kNx * (N + 1), N, kNu);
-    shiftBlocks(&warm_.lambda, 0, N, kNx);
-    if (warm_.z.size() > kNx * (N + 1) + kNu * N) {  // soft boxes: slacks and their rows
-      const int s0 = kNx * (N + 1) + kNu * N;
-      shiftBlocks(&warm_.z, s0, N, 1);
-      shiftBlocks(&warm_.bound_lower, s0, N, 1);
-      shiftBlocks(&warm_.bound_upper, s0, N, 1);
-      shiftBlocks(&warm_.lambda, kNx * N, N, 4);
-    }
+    shiftWarmStart();
   } else {
     const int max_age = std::min(params_.fallback_plan_steps, N - 1);
     if (!balancing_ && !plan_u_.empty() && plan_age_ < max_age) {
@@ -279,6 +418,8 @@ MpcStepResult SegwayMpc::step(const M::State& x_measured) {
       lin_x_.assign(N + 1, x0);
       lin_u_.assign(N, M::Input::Zero());
       have_warm_ = false;
+      warm_u_.resize(0);
+      warm_rows_.clear();
     }
   }
   u_prev_ = out.u;

@@ -24,6 +24,16 @@ TEST(RobotConfig, ShippedSegwayFileMatchesDefaults) {
   EXPECT_DOUBLE_EQ(c.mpc.Qf[6], 200.0);
   EXPECT_DOUBLE_EQ(c.body.motor_input_limit, 20.0);
   EXPECT_DOUBLE_EQ(c.mpc.balance.Q[3], 100.0);
+  EXPECT_EQ(c.mpc.backend, MpcQpBackend::kSlsqp);
+  EXPECT_EQ(c.mpc.slsqp.max_evaluations, SlsqpSettings().max_evaluations);
+  EXPECT_DOUBLE_EQ(c.mpc.slsqp.tolerance, SlsqpSettings().tolerance);
+}
+
+TEST(RobotConfig, QpSolverChoosesTheBackEnd) {
+  EXPECT_EQ(parseSegwayConfig("mpc:\n  qp_solver: ipopt\n", "x.yaml").mpc.backend,
+            MpcQpBackend::kIpopt);
+  EXPECT_EQ(parseSegwayConfig("mpc:\n  qp_solver: slsqp\n", "x.yaml").mpc.backend,
+            MpcQpBackend::kSlsqp);
 }
 
 TEST(RobotConfig, ShippedTurtlebotFileMatchesDefaults) {
@@ -66,6 +76,9 @@ TEST(RobotConfig, BadFieldsFailLoudly) {
   expectError("mpc:\n  qp:\n    warm_start: maybe\n", "mpc.qp.warm_start");
   expectError("mpc:\n  horizon: 5\n  min_terminal_horizon: 6\n", "mpc.min_terminal_horizon");
   expectError("body:\n  hull_bottom: 0.3\n", "body.hull_bottom");
+  expectError("mpc:\n  qp_solver: osqp\n", "mpc.qp_solver");
+  expectError("mpc:\n  slsqp:\n    max_evaluations: 1\n", "mpc.slsqp.max_evaluations");
+  expectError("mpc:\n  box_penalty_l2: 0\n", "mpc.box_penalty_l2");
   expectError("extra: 1\n", "extra");
   expectError("model: 3\n", "model");
   expectError("platform:\n  wheel_radius: 0\n", "platform.wheel_radius", false);

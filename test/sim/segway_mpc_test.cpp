@@ -192,6 +192,39 @@ TEST(SegwayMpc, HardBoxesFallBackToTheShiftedPlanThenToTheBalanceLaw) {
   EXPECT_NEAR(x[M::kPsi], m.equilibriumPitch(), 0.02);
 }
 
+// The two QP back ends solve the same QP (condensed with SLSQP, sparse with Ipopt): fed the same
+// measured states along a route, they must command the same inputs to within the solvers'
+// tolerances, and both must keep the robot in its boxes.
+TEST(SegwayMpc, SlsqpAndIpoptBackEndsCommandTheSameInputs) {
+  SegwayModel m;
+  SegwayMpcParams ps, pi;
+  pi.backend = MpcQpBackend::kIpopt;
+  pi.qp.tolerance = 1e-9;
+  SegwayMpc slsqp(m, ps), ipopt(m, pi);
+  M::State x = restAt(m, 0.5, 0.5);
+  const std::vector<Cell> path = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  double worst = 0.0, largest = 0.0;
+  int steps = 0;
+  for (size_t i = 0; i + 1 < path.size(); ++i) {
+    const RobotCommand cmd =
+        RobotCommand::forMove(path[i], path[i + 1], cellCentre(path[i + 1], 1.0), 1.0, long(i));
+    slsqp.setCommand(cmd);
+    ipopt.setCommand(cmd);
+    for (int k = 0; k < 42; ++k, ++steps) {  // N_term shrinks: C_f is reached within 2.05 s
+      const MpcStepResult a = slsqp.step(x), b = ipopt.step(x);
+      ASSERT_EQ(a.status, MpcStatus::kSolved) << "step " << steps;
+      ASSERT_EQ(b.status, MpcStatus::kSolved) << "step " << steps;
+      worst = std::max(worst, (a.u - b.u).cwiseAbs().maxCoeff());
+      largest = std::max(largest, a.u.cwiseAbs().maxCoeff());
+      x = simulate(m, x, a.u, 0.05);
+    }
+    EXPECT_TRUE(cmd.terminal_box.contains(x.head<2>())) << "leg " << i;
+  }
+  EXPECT_GT(largest, 1.0);  // the inputs are not trivially zero
+  EXPECT_LT(worst, 1e-4) << "max |u_slsqp - u_ipopt| over " << steps << " steps";
+  RecordProperty("max_input_difference", std::to_string(worst));
+}
+
 TEST(SegwayMpc, RejectsBadParameters) {
   SegwayModel m;
   SegwayMpcParams p;
@@ -200,6 +233,11 @@ TEST(SegwayMpc, RejectsBadParameters) {
   p = SegwayMpcParams();
   p.min_terminal_horizon = 41;
   EXPECT_THROW(SegwayMpc(m, p), std::invalid_argument);
+  p = SegwayMpcParams();
+  p.box_penalty_l2 = 0.0;  // pure l1 penalty: the SLSQP back end needs a curved slack cost
+  EXPECT_THROW(SegwayMpc(m, p), std::invalid_argument);
+  p.backend = MpcQpBackend::kIpopt;
+  EXPECT_NO_THROW(SegwayMpc(m, p));
 }
 
 }  // namespace

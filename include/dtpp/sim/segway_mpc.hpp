@@ -9,9 +9,13 @@
 // Position boxes are soft by default (exact penalty, see box_penalty_l1).
 //
 // Solution method: sequential quadratic programming. Each iteration linearizes the model along
-// the current guess, discretizes it exactly for a zero-order-hold input, and solves the sparse QP
-// in (x_0..x_N, u_0..u_{N-1}) with Ipopt (IpoptQpSolver). With sqp_iterations = 1 this is the
-// real-time iteration of the authors' code; more iterations re-linearize about the new plan.
+// the current guess, discretizes it exactly for a zero-order-hold input, and solves the QP of
+// that linearization. With sqp_iterations = 1 this is the real-time iteration of the authors'
+// code; more iterations re-linearize about the new plan. Two QP back ends solve the same QP:
+//  - kSlsqp (default): the dynamics are eliminated (CondensedQp, inputs only) and NLopt's SLSQP
+//    solves it with working-set screening (SlsqpQpSolver), warm-started from the shifted plan
+//    and its active rows;
+//  - kIpopt: the sparse QP in (x_0..x_N, u_0..u_{N-1}) with Ipopt (IpoptQpSolver).
 //
 // Fallback when the QP fails (infeasible, iteration or time limit): apply the next input of the
 // last successful plan (the shifted plan) for up to fallback_plan_steps steps, then the LQR
@@ -23,11 +27,19 @@
 #include <vector>
 
 #include "dtpp/sim/balance_controller.hpp"
+#include "dtpp/sim/condensed_qp.hpp"
 #include "dtpp/sim/segway_model.hpp"
 #include "dtpp/sim/sim_types.hpp"
+#include "dtpp/sim/slsqp_qp_solver.hpp"
 #include "dtpp/sim/sparse_qp.hpp"
 
 namespace dtpp {
+
+enum class MpcQpBackend {
+  kSlsqp,  ///< Condensed QP, NLopt SLSQP with working-set screening (fast; default).
+  kIpopt,  ///< Sparse QP, Ipopt interior point (the reference implementation).
+};
+const char* mpcQpBackendName(MpcQpBackend b);
 
 struct SegwayMpcParams {
   int horizon = 40;           ///< N, prediction steps.
@@ -61,7 +73,9 @@ struct SegwayMpcParams {
   double box_penalty_l2 = 1e4;
   int min_terminal_horizon = 2;
   int sqp_iterations = 1;
-  QpSettings qp;
+  MpcQpBackend backend = MpcQpBackend::kSlsqp;
+  QpSettings qp;                 ///< Ipopt back end.
+  SlsqpSettings slsqp;           ///< SLSQP back end (needs box_penalty_l2 > 0 when boxes are soft).
   int fallback_plan_steps = 10;  ///< Steps of the shifted previous plan before the balance law.
   BalanceParams balance;
 };
@@ -77,14 +91,15 @@ struct MpcStepResult {
   SegwayModel::Input u = SegwayModel::Input::Zero();  ///< Command to apply for one period.
   MpcStatus status = MpcStatus::kBalance;
   QpStatus qp_status = QpStatus::kError;  ///< Status of the last QP of this step.
-  int qp_iterations = 0;                  ///< Ipopt iterations summed over SQP iterations.
-  int terminal_index = 0;                 ///< N_term used.
-  double solve_seconds = 0.0;             ///< Wall time of this step (statistics only; never used).
+  int qp_iterations = 0;   ///< Ipopt iterations or SLSQP evaluations, summed over SQP iterations.
+  int terminal_index = 0;  ///< N_term used.
+  double solve_seconds = 0.0;  ///< Wall time of this step (statistics only; never used).
 };
 
 class SegwayMpc {
  public:
-  /// Throws std::invalid_argument for a horizon < 2, dt <= 0 or a negative limit.
+  /// Throws std::invalid_argument for a horizon < 2, dt <= 0, a negative limit, or soft boxes
+  /// with box_penalty_l2 <= 0 on the SLSQP back end.
   SegwayMpc(const SegwayModel& model, const SegwayMpcParams& params);
   ~SegwayMpc();
 
@@ -105,7 +120,11 @@ class SegwayMpc {
 
  private:
   void buildQp(const SegwayModel::State& x0, int n_term);
+  void buildCondensedQp(const SegwayModel::State& x0, int n_term);
   bool solveOnce(const SegwayModel::State& x0, int n_term, MpcStepResult* out);
+  bool solveSparse(const SegwayModel::State& x0, int n_term, MpcStepResult* out);
+  bool solveCondensed(const SegwayModel::State& x0, int n_term, MpcStepResult* out);
+  void shiftWarmStart();
 
   SegwayModel model_;
   SegwayMpcParams params_;
@@ -125,6 +144,10 @@ class SegwayMpc {
   SparseQp qp_;
   QpPoint warm_;
   bool have_warm_ = false;
+  SlsqpQpSolver slsqp_;
+  CondensedQp cqp_;
+  Eigen::VectorXd warm_u_;      ///< SLSQP start point (shifted plan); empty = cold.
+  std::vector<int> warm_rows_;  ///< SLSQP working set of the last solve, shifted.
 };
 
 }  // namespace dtpp
