@@ -186,8 +186,9 @@ TEST_F(SegwayPhysics, FasterThanRealTime) {
       first.steps_completed, last.steps_completed, sim, wall, factor, sum.physics_real_time_factor,
       cpu_factor, mpc_share, sum.sim_time, g_collect_wall);
   // Asserted on the simulator's own CPU time: what the physics costs, independent of whatever else
-  // shares the machine (the wall factor, recorded above, was 1.45 to 1.88 on an idle machine and
-  // fell below 1 under a load of 8.7 from unrelated builds).
+  // shares the machine. With the SLSQP MPC back end it is ~13 (the wall factor ~10.6 on a 2-core
+  // machine at load 2.5); the test asks for 5 to leave room for slower CI machines. With Ipopt
+  // (qp_solver: ipopt) it was 1.5 to 2.3, the wall factor 1.45 to 1.88.
   RecordProperty("cpu_real_time_factor", std::to_string(cpu_factor));
   EXPECT_GT(cpu_factor, g_min_rtf) << "the simulator needs more CPU time than simulated time";
 }
