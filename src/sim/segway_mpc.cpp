@@ -43,7 +43,52 @@ void shiftBlocks(Eigen::VectorXd* v, int offset, int count, int width) {
   }
 }
 
+// Bounds of a predicted state x_k, k >= 1, whose position must stay in `box`: theta is free, the
+// other entries are bounded by state_bounds minus bound_tightening (psi about psi_eq).
+void stateBounds(const SegwayMpcParams& p, double psi_eq, const Box2& box, double inf, M::State* lo,
+                 M::State* hi) {
+  (*lo)[M::kX] = box.x_min;
+  (*hi)[M::kX] = box.x_max;
+  (*lo)[M::kY] = box.y_min;
+  (*hi)[M::kY] = box.y_max;
+  (*lo)[M::kTheta] = -inf;
+  (*hi)[M::kTheta] = inf;
+  const int other[4] = {M::kV, M::kThetaDot, M::kPsi, M::kPsiDot};
+  for (int j = 0; j < 4; ++j) {
+    const double centre = other[j] == M::kPsi ? psi_eq : 0.0;
+    const double half = std::max(0.0, p.state_bounds[j] - p.bound_tightening[j]);
+    (*lo)[other[j]] = centre - half;
+    (*hi)[other[j]] = centre + half;
+  }
+}
+
+// Lower triangle of the input part of P (= 2 x the cost): R, the two-wheel difference Q_diff and
+// the rate penalty Q_rate, over the stacked inputs (u_0, ..., u_{N-1}).
+Triplets inputHessianLower(const SegwayMpcParams& p) {
+  Triplets t;
+  for (int k = 0; k < p.horizon; ++k) {
+    const int rate_terms = (k < p.horizon - 1) ? 2 : 1;  // (u_k - u_{k-1}) and (u_{k+1} - u_k)
+    const int i1 = kNu * k, i2 = i1 + 1;
+    t.add(i1, i1, 2.0 * (p.R[0] + p.Q_diff + p.Q_rate * rate_terms));
+    t.add(i2, i1, -2.0 * p.Q_diff);
+    t.add(i2, i2, 2.0 * (p.R[1] + p.Q_diff + p.Q_rate * rate_terms));
+    if (k > 0) {
+      t.add(i1, i1 - kNu, -2.0 * p.Q_rate);
+      t.add(i2, i2 - kNu, -2.0 * p.Q_rate);
+    }
+  }
+  return t;
+}
+
 }  // namespace
+
+M::State SegwayMpc::goalState() const {
+  M::State x_goal = M::State::Zero();
+  x_goal[M::kX] = command_.waypoint.x();
+  x_goal[M::kY] = command_.waypoint.y();
+  x_goal[M::kPsi] = model_.equilibriumPitch();
+  return x_goal;
+}
 
 SegwayMpc::SegwayMpc(const SegwayModel& model, const SegwayMpcParams& params)
     : model_(model),
@@ -125,10 +170,7 @@ void SegwayMpc::buildQp(const M::State& x0, int n_term) {
   }
 
   // Cost: sum_{k>=1} (x_k - x_g)' Q_k (x_k - x_g) + u' R u + rate and difference terms; P = 2H.
-  M::State x_goal = M::State::Zero();
-  x_goal[M::kX] = command_.waypoint.x();
-  x_goal[M::kY] = command_.waypoint.y();
-  x_goal[M::kPsi] = psi_eq;
+  const M::State x_goal = goalState();
   for (int k = 1; k <= N; ++k) {
     const std::array<double, 7>& Qk = k >= n_term ? params_.Qf : params_.Q;
     for (int i = 0; i < kNx; ++i) {
@@ -137,17 +179,9 @@ void SegwayMpc::buildQp(const M::State& x0, int n_term) {
       qp.q[idx] = -2.0 * Qk[i] * x_goal[i];
     }
   }
-  for (int k = 0; k < N; ++k) {
-    const int rate_terms = (k < N - 1) ? 2 : 1;  // (u_k - u_{k-1}) and (u_{k+1} - u_k)
-    const int i1 = u0 + kNu * k, i2 = i1 + 1;
-    qp.P_lower.add(i1, i1, 2.0 * (params_.R[0] + params_.Q_diff + params_.Q_rate * rate_terms));
-    qp.P_lower.add(i2, i1, -2.0 * params_.Q_diff);
-    qp.P_lower.add(i2, i2, 2.0 * (params_.R[1] + params_.Q_diff + params_.Q_rate * rate_terms));
-    if (k > 0) {
-      qp.P_lower.add(i1, i1 - kNu, -2.0 * params_.Q_rate);
-      qp.P_lower.add(i2, i2 - kNu, -2.0 * params_.Q_rate);
-    }
-  }
+  const Triplets input_cost = inputHessianLower(params_);
+  for (size_t e = 0; e < input_cost.size(); ++e)
+    qp.P_lower.add(u0 + input_cost.rows[e], u0 + input_cost.cols[e], input_cost.values[e]);
   qp.q.segment<kNu>(u0) = -2.0 * params_.Q_rate * u_prev_;
 
   // Bounds: x_0 fixed to the measurement; boxes C (k < N_term) and C_f (k >= N_term) tightened,
@@ -156,10 +190,13 @@ void SegwayMpc::buildQp(const M::State& x0, int n_term) {
   qp.z_upper.segment<kNx>(0) = x0;
   const Box2 stage = command_.state_box.shrunk(params_.box_tightening);
   const Box2 terminal = command_.terminal_box.shrunk(params_.box_tightening);
-  const int other[4] = {M::kV, M::kThetaDot, M::kPsi, M::kPsiDot};
   for (int k = 1; k <= N; ++k) {
     const Box2& box = k >= n_term ? terminal : stage;
     const int b = kNx * k;
+    M::State lo, hi;
+    stateBounds(params_, psi_eq, box, inf, &lo, &hi);
+    qp.z_lower.segment<kNx>(b) = lo;
+    qp.z_upper.segment<kNx>(b) = hi;
     if (soft) {
       const int sk = s0 + k - 1;
       const int row = m_dyn + 4 * (k - 1);
@@ -181,19 +218,6 @@ void SegwayMpc::buildQp(const M::State& x0, int n_term) {
       qp.z_upper[sk] = inf;
       qp.P_lower.add(sk, sk, 2.0 * params_.box_penalty_l2);
       qp.q[sk] = params_.box_penalty_l1;
-    } else {
-      qp.z_lower[b + M::kX] = box.x_min;
-      qp.z_upper[b + M::kX] = box.x_max;
-      qp.z_lower[b + M::kY] = box.y_min;
-      qp.z_upper[b + M::kY] = box.y_max;
-    }
-    qp.z_lower[b + M::kTheta] = -inf;
-    qp.z_upper[b + M::kTheta] = inf;
-    for (int j = 0; j < 4; ++j) {
-      const double centre = other[j] == M::kPsi ? psi_eq : 0.0;
-      const double half = std::max(0.0, params_.state_bounds[j] - params_.bound_tightening[j]);
-      qp.z_lower[b + other[j]] = centre - half;
-      qp.z_upper[b + other[j]] = centre + half;
     }
   }
   qp.z_lower.segment(u0, kNu * N).setConstant(-params_.input_limit);
@@ -271,13 +295,9 @@ void SegwayMpc::buildCondensedQp(const M::State& x0, int n_term) {
   qp.u_lo.setConstant(n, -params_.input_limit);
   qp.u_hi.setConstant(n, params_.input_limit);
 
-  M::State x_goal = M::State::Zero();
-  x_goal[M::kX] = command_.waypoint.x();
-  x_goal[M::kY] = command_.waypoint.y();
-  x_goal[M::kPsi] = psi_eq;
+  const M::State x_goal = goalState();
   const Box2 stage = command_.state_box.shrunk(params_.box_tightening);
   const Box2 terminal = command_.terminal_box.shrunk(params_.box_tightening);
-  const int other[4] = {M::kV, M::kThetaDot, M::kPsi, M::kPsiDot};
 
   // Forward elimination x_{k+1} = Ad_k x_k + Bd_k u_k + cd_k: only the first kNu k columns of
   // S_k are non-zero, which the block products exploit.
@@ -308,35 +328,17 @@ void SegwayMpc::buildCondensedQp(const M::State& x0, int n_term) {
     qp.f.head(used).noalias() += QS.transpose() * (sk - x_goal);
 
     // Bounds of x_{k+1}.
-    const Box2& box = k + 1 >= n_term ? terminal : stage;
-    qp.x_lo[row + M::kX] = box.x_min;
-    qp.x_hi[row + M::kX] = box.x_max;
-    qp.x_lo[row + M::kY] = box.y_min;
-    qp.x_hi[row + M::kY] = box.y_max;
+    M::State lo, hi;
+    stateBounds(params_, psi_eq, k + 1 >= n_term ? terminal : stage, inf, &lo, &hi);
+    qp.x_lo.segment<kNx>(row) = lo;
+    qp.x_hi.segment<kNx>(row) = hi;
     if (soft) qp.x_group[row + M::kX] = qp.x_group[row + M::kY] = k;
-    qp.x_lo[row + M::kTheta] = -inf;
-    qp.x_hi[row + M::kTheta] = inf;
-    for (int j = 0; j < 4; ++j) {
-      const double centre = other[j] == M::kPsi ? psi_eq : 0.0;
-      const double half = std::max(0.0, params_.state_bounds[j] - params_.bound_tightening[j]);
-      qp.x_lo[row + other[j]] = centre - half;
-      qp.x_hi[row + other[j]] = centre + half;
-    }
   }
-  // Input terms: R, the two-wheel difference and the rate penalty (same P as buildQp).
-  for (int k = 0; k < N; ++k) {
-    const int rate_terms = (k < N - 1) ? 2 : 1;
-    const int i1 = kNu * k, i2 = i1 + 1;
-    qp.H(i1, i1) += 2.0 * (params_.R[0] + params_.Q_diff + params_.Q_rate * rate_terms);
-    qp.H(i2, i2) += 2.0 * (params_.R[1] + params_.Q_diff + params_.Q_rate * rate_terms);
-    qp.H(i1, i2) -= 2.0 * params_.Q_diff;
-    qp.H(i2, i1) -= 2.0 * params_.Q_diff;
-    if (k > 0) {
-      for (int j : {i1, i2}) {
-        qp.H(j, j - kNu) -= 2.0 * params_.Q_rate;
-        qp.H(j - kNu, j) -= 2.0 * params_.Q_rate;
-      }
-    }
+  const Triplets input_cost = inputHessianLower(params_);
+  for (size_t e = 0; e < input_cost.size(); ++e) {
+    const int r = input_cost.rows[e], c = input_cost.cols[e];
+    qp.H(r, c) += input_cost.values[e];
+    if (r != c) qp.H(c, r) += input_cost.values[e];
   }
   qp.f.head<kNu>() -= 2.0 * params_.Q_rate * u_prev_;
 }

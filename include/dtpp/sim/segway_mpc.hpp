@@ -119,6 +119,7 @@ class SegwayMpc {
   const SegwayMpcParams& params() const { return params_; }
 
  private:
+  SegwayModel::State goalState() const;  ///< x_g: the waypoint, upright (psi = psi_eq).
   void buildQp(const SegwayModel::State& x0, int n_term);
   void buildCondensedQp(const SegwayModel::State& x0, int n_term);
   bool solveOnce(const SegwayModel::State& x0, int n_term, MpcStepResult* out);
