@@ -39,6 +39,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES dtpp_model dtpp_allocation dtpp_local dtpp_loop
   CATKIN_DEPENDS roscpp rospy std_msgs std_srvs geometry_msgs nav_msgs visualization_msgs tf2 tf2_ros message_runtime)
+catkin_install_python(PROGRAMS scripts/task_generator.py scripts/compare_records.py scripts/plot_trace.py scripts/plot_montecarlo.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # Each module owns one fragment in cmake/modules/ (NN_name.cmake, included in order), so that
 # modules can be added without touching this file. Core modules link only Eigen and yaml-cpp.

@@ -26,6 +26,12 @@ ThemeLook themeLook(Theme theme) {
   return look;
 }
 
+// The namespace a legend entry stands for: the part before the first '/'. Planner nodes publish
+// the task layer per robot ("goals/robot_2", plannerTaskMarkerNamespace), trace_player "goals".
+std::string legendNamespace(const std::string& ns) {
+  return ns.substr(0, ns.find('/'));
+}
+
 }  // namespace
 
 void MarkerStore::add(const SceneMarker& marker, const ros::Time& expires) {
@@ -80,7 +86,7 @@ Scene sceneFromMarkers(const std::vector<SceneMarker>& markers, const MarkerScen
       continue;
     }
     scene.markers.push_back(m);
-    ++ns_count[m.ns];
+    ++ns_count[legendNamespace(m.ns)];
     if (m.ns == "robot_footprints") footprints.push_back(&m);
     if (m.type != MarkerType::kTextViewFacing) solid.extend(markerBounds({m}));
     if ((m.ns == "cells" || m.ns == "obstacles") && m.type == MarkerType::kCubeList &&

@@ -15,11 +15,8 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <set>
-#include <sstream>
 
 #include "dtpp/core/loop/closed_loop.hpp"
 #include "dtpp/core/scenario_models.hpp"
@@ -27,19 +24,14 @@
 #include "dtpp/render/grid_scene.hpp"
 #include "dtpp/ros/marker_scene.hpp"
 #include "dtpp/ros/scene_markers.hpp"
+#include "record_check.hpp"
 
 namespace {
 
 using visualization_msgs::Marker;
 using Key = std::pair<std::string, int>;
 
-struct Record {
-  dtpp::Cell cell;
-  std::optional<int> commitment;
-  std::string action;
-  std::vector<double> belief;
-};
-std::map<std::pair<int, int>, Record> g_records;  // (t, robot)
+dtpp::test::RecordedDecisions g_records;  // (t, robot), from the ~record files
 
 struct Received {
   std::string publisher;
@@ -53,33 +45,6 @@ void onMarkers(const ros::MessageEvent<const visualization_msgs::MarkerArray>& e
 }
 void onStep(const dtpp::StepRecord::ConstPtr& m) {
   g_steps[{m->robot_id, m->header.stamp}] = m->step;
-}
-
-void readRecords(const std::vector<std::string>& files) {
-  g_records.clear();
-  for (const std::string& f : files) {
-    std::ifstream in(f);
-    std::string line;
-    while (std::getline(in, line)) {
-      const auto j = nlohmann::json::parse(line, nullptr, false);
-      if (j.is_discarded() || !j.contains("robot") || !j.contains("belief")) continue;
-      Record r;
-      r.cell = {j["cell"][0].get<int>(), j["cell"][1].get<int>()};
-      if (!j["commitment"].is_null()) r.commitment = j["commitment"].get<int>();
-      r.action = j["action"];
-      r.belief = j["belief"].get<std::vector<double>>();
-      g_records[{j["t"].get<int>(), j["robot"].get<int>()}] = r;
-    }
-  }
-}
-
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  std::string item;
-  while (std::getline(in, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
 }
 
 // The namespaces of the world layer that depend on the belief (docs/render_live.md).
@@ -104,15 +69,20 @@ TEST(PlannerMarkers, MatchRecordsAndOfflineLoop) {
   const dtpp::Scenario sc = dtpp::loadScenario(path);
   const int n = static_cast<int>(sc.agents.size());
   const size_t expected = static_cast<size_t>((steps + 1) * n);
+  const std::vector<std::string> record_files = dtpp::test::splitList(records);
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout);
   while (ros::ok() && ros::WallTime::now() < deadline) {
     ros::spinOnce();
-    readRecords(split(records));
+    g_records = dtpp::test::readRecordFiles(record_files);
     if (g_records.size() >= expected && g_steps.size() >= expected) break;
     ros::WallDuration(0.05).sleep();
   }
   ASSERT_EQ(g_records.size(), expected) << "not every robot recorded every step in time";
   ASSERT_EQ(g_steps.size(), expected) << "not every StepRecord arrived";
+  // The belief checks below need the marginals in every record (~record field "belief").
+  for (const auto& [key, r] : g_records)
+    ASSERT_EQ(static_cast<int>(r.belief.size()), sc.world.numUncertain())
+        << "t=" << key.first << " robot " << key.second << ": record without the belief";
   // The markers of the last step leave right after its StepRecord: give them a moment.
   const ros::WallTime linger = ros::WallTime::now() + ros::WallDuration(1.0);
   while (ros::ok() && ros::WallTime::now() < linger) {
@@ -195,7 +165,7 @@ TEST(PlannerMarkers, MatchRecordsAndOfflineLoop) {
     ASSERT_NE(step_it, g_steps.end()) << rx.publisher << ": no StepRecord with the markers' stamp";
     const int t = step_it->second;
     EXPECT_TRUE(steps_seen[robot].insert(t).second) << "robot " << robot << " t=" << t << " twice";
-    const Record& rec = g_records.at({t, robot});
+    const dtpp::test::RecordedDecision& rec = g_records.at({t, robot});
     const dtpp::TraceStep& off = offline.at(t);
     const std::string where = "robot " + std::to_string(robot) + " t=" + std::to_string(t);
 

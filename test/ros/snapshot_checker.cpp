@@ -2,7 +2,9 @@
 // /dtpp/markers, snapshot_node renders it headless. The PNGs are read back (libpng through the
 // render module) and checked against the trace and against dtpp_render's own picture of the same
 // step (the offline path: trace -> GridSceneState -> buildGridScene -> OffscreenRenderer),
-// which the live path (markers -> MarkerArray -> snapshot_node's Scene) must reproduce.
+// which the live path (markers -> MarkerArray -> snapshot_node's Scene) must reproduce. The
+// legend snapshot_node draws from the markers of planner nodes (per-robot task namespaces) is
+// checked against dtpp_render's legend of the same step.
 
 #include <gtest/gtest.h>
 #include <ros/ros.h>
@@ -19,6 +21,9 @@
 #include "dtpp/render/offscreen_renderer.hpp"
 #include "dtpp/render/trace_reader.hpp"
 #include "dtpp/render/trace_scene.hpp"
+#include "dtpp/ros/marker_scene.hpp"
+#include "dtpp/ros/planner_node.hpp"
+#include "dtpp/ros/scene_markers.hpp"
 
 namespace dtpp {
 namespace {
@@ -191,6 +196,50 @@ TEST_F(SnapshotTest, TimerWritesNumberedSnapshots) {
     std::snprintf(name, sizeof(name), "snapshot_%04d.png", indices[k]);
     const Image img = readPng((std::filesystem::path(g.output_dir) / name).string());
     EXPECT_TRUE(img == first) << name;
+  }
+}
+
+// Planner nodes publish the task layer under per-robot namespaces (goals -> goals/robot_<id>,
+// plannerTaskMarkerNamespace). snapshot_node's legend (sceneFromMarkers, the scene it renders)
+// must still have the goal entry: the same entries as dtpp_render's legend of the step.
+TEST(SnapshotLegend, PlannerTaskNamespacesKeepTheGoalEntry) {
+  const Scenario sc = loadScenario(g.scenario);
+  const Trace trace = loadTrace(g.trace);
+  const GridSceneState st =
+      sceneStateFromTrace(sc, trace, static_cast<size_t>(trace.indexOf(g.step)));
+  ASSERT_FALSE(st.tasks.empty()) << "the step must show a goal";
+  ASSERT_GE(st.robots.size(), 2u);
+  // What the team's planners publish together: the world layer once, every robot, and the tasks
+  // once per planner in that planner's namespaces.
+  const std::vector<SceneMarker> all =
+      sceneLayerMarkers(st, {SceneLayer::kWorld, SceneLayer::kTasks, SceneLayer::kRobots});
+  std::vector<SceneMarker> live;
+  for (const SceneMarker& m : all) {
+    if (layerOfNamespace(m.ns) != SceneLayer::kTasks) {
+      live.push_back(m);
+      continue;
+    }
+    for (const RobotView& r : st.robots) {
+      live.push_back(m);
+      live.back().ns = plannerTaskMarkerNamespace(m.ns, r.id);
+    }
+  }
+  ASSERT_TRUE(std::any_of(live.begin(), live.end(),
+                          [](const SceneMarker& m) { return m.ns == "goals/robot_1"; }));
+  ASSERT_FALSE(
+      std::any_of(live.begin(), live.end(), [](const SceneMarker& m) { return m.ns == "goals"; }));
+
+  const Scene offline = buildGridScene(st);  // dtpp_render's picture, legend on
+  const Scene scene = sceneFromMarkers(live, {});
+  const auto is_goal = [](const LegendEntry& e) { return e.swatch == LegendSwatch::kPentagon; };
+  ASSERT_EQ(std::count_if(offline.legend.begin(), offline.legend.end(), is_goal), 1);
+  EXPECT_EQ(std::count_if(scene.legend.begin(), scene.legend.end(), is_goal), 1)
+      << "no goal legend entry for goals/robot_<id> markers";
+  ASSERT_EQ(scene.legend.size(), offline.legend.size());
+  for (size_t i = 0; i < scene.legend.size(); ++i) {
+    EXPECT_EQ(scene.legend[i].label, offline.legend[i].label) << "entry " << i;
+    EXPECT_EQ(scene.legend[i].swatch, offline.legend[i].swatch) << "entry " << i;
+    EXPECT_EQ(scene.legend[i].color, offline.legend[i].color) << scene.legend[i].label;
   }
 }
 

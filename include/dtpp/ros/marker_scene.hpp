@@ -54,7 +54,8 @@ struct MarkerSceneOptions {
 /// The Scene of the stored markers. Markers of `scene_info` become the title (id 0) and the
 /// subtitle (id 1) and are not drawn in 3D. The world box (from the `cells` and `obstacles`
 /// cube lists; else all markers) sets the ground grid (cell size = tile size / 0.98, as
-/// buildGridScene makes them) and the focus box.
+/// buildGridScene makes them) and the focus box. The legend entries come from the namespaces
+/// present, each matched on its part before '/' (a planner's "goals/robot_2" counts as "goals").
 Scene sceneFromMarkers(const std::vector<SceneMarker>& markers, const MarkerSceneOptions& options);
 
 /// The default camera for such a scene: rviz's Orbit view (or TopDownOrtho) looking at the
