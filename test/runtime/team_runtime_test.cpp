@@ -6,48 +6,17 @@
 #include <thread>
 
 #include "dtpp/comm/memory_transport.hpp"
-#include "dtpp/core/scenario_models.hpp"
-#include "dtpp/core/task_synthesis.hpp"
 #include "dtpp/runtime/planner_runtime.hpp"
+#include "offline_records.hpp"
 
 namespace dtpp {
 namespace {
 
-struct Models : ScenarioModels {
-  Scenario scenario;
-  explicit Models(const std::string& path) : Models(loadScenario(path)) {}
-  explicit Models(Scenario s) : ScenarioModels(s), scenario(std::move(s)) {}
-};
-
-using Decisions = std::map<std::pair<Time, AgentId>, RuntimeStepRecord>;
-
-Decisions runOffline(const Models& m, std::uint64_t seed, int steps) {
-  PolicyLibrary library(m.planning, m.scenario.world, synthesisOptions(m.scenario.planner));
-  ClosedLoopOptions opt;
-  opt.seed = seed;
-  opt.planner = plannerOptions(m.scenario.planner);
-  ClosedLoop loop(m.scenario, m.planning, m.execution, library, opt);
-  Decisions out;
-  loop.run(steps, [&](const TraceStep& r) {
-    for (const TraceRobot& robot : r.robots) {
-      RuntimeStepRecord rec;
-      rec.t = r.t;
-      rec.robot = robot.id;
-      rec.cell = robot.cell;
-      rec.commitment = robot.commitment;
-      rec.action = robot.next_action;
-      rec.expected_pure_reward = r.expected_pure_reward;
-      out[{r.t, robot.id}] = rec;
-    }
-  });
-  return out;
-}
-
-Decisions runDecentralized(const Models& m, std::uint64_t seed, int steps, double loss,
-                           int* mismatches) {
+Records runDecentralized(const Models& m, std::uint64_t seed, int steps, double loss,
+                         int* mismatches) {
   auto bus = std::make_shared<MemoryBus>();
   KinematicWorld world(m.scenario, seed);
-  Decisions out;
+  Records out;
   std::mutex mutex;
   std::vector<std::thread> threads;
   std::vector<std::string> errors;
@@ -85,7 +54,7 @@ Decisions runDecentralized(const Models& m, std::uint64_t seed, int steps, doubl
   return out;
 }
 
-void expectSame(const Decisions& offline, const Decisions& team) {
+void expectSame(const Records& offline, const Records& team) {
   ASSERT_EQ(offline.size(), team.size());
   for (const auto& [key, ref] : offline) {
     const auto& got = team.at(key);
