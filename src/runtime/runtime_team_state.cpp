@@ -11,13 +11,6 @@ namespace dtpp {
 
 namespace {
 
-// TaskBook's rule: generated ids start above every scripted id.
-TaskId firstGeneratedId(const Scenario& s) {
-  TaskId id = 0;
-  for (const TaskSpec& t : s.tasks) id = std::max(id, t.id);
-  return id + 1;
-}
-
 std::shared_ptr<const Scenario> mixedScenario(const Scenario& s, std::uint64_t seed,
                                               bool internal) {
   Scenario out = withGeneratorSeed(s, seed);
@@ -95,15 +88,9 @@ void RuntimeTeamState::begin() {
   updateTasks(0);
 }
 
-// TaskBook::update with the generator held here (so that restore() can replay it): the
-// scenario's tasks starting at t, then generated tasks up to tasks_alive, in that order.
+// TaskBook::update with the generator held here (so that restore() can replay it).
 void RuntimeTeamState::updateTasks(Time t) {
-  const std::map<AgentId, Cell> live = aliveCells();
-  book_->update(t, live);
-  if (!generator_) return;
-  int alive = 0;
-  for (const auto& [id, a] : book_->tasks()) alive += a.task.t0 <= t && t < a.task.tf;
-  for (const TaskSpec& task : generator_->generate(t, alive)) book_->add(task, t, live);
+  book_->update(t, aliveCells(), generator_ ? &*generator_ : nullptr);
 }
 
 bool RuntimeTeamState::apply(const std::map<AgentId, RobotStepInput>& inputs) {

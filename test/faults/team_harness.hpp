@@ -18,6 +18,7 @@
 
 #include "../runtime/offline_records.hpp"
 #include "dtpp/comm/memory_transport.hpp"
+#include "dtpp/runtime/kinematic_world.hpp"
 #include "dtpp/runtime/planner_runtime.hpp"
 
 namespace dtpp::test {

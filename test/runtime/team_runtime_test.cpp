@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "dtpp/comm/memory_transport.hpp"
+#include "dtpp/runtime/kinematic_world.hpp"
 #include "dtpp/runtime/planner_runtime.hpp"
 #include "offline_records.hpp"
 

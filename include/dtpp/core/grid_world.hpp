@@ -15,18 +15,6 @@
 
 namespace dtpp {
 
-struct Cell {
-  int x = 0;
-  int y = 0;
-  bool operator==(const Cell& o) const { return x == o.x && y == o.y; }
-  bool operator!=(const Cell& o) const { return !(*this == o); }
-  bool operator<(const Cell& o) const { return y != o.y ? y < o.y : x < o.x; }
-};
-
-inline int manhattanDistance(const Cell& a, const Cell& b) {
-  return (a.x > b.x ? a.x - b.x : b.x - a.x) + (a.y > b.y ? a.y - b.y : b.y - a.y);
-}
-
 /// Grid actions, in the order of the paper: N (+y), S (-y), W (-x), E (+x), IDLE.
 namespace grid_action {
 constexpr ActionId kNorth = 0;

@@ -13,4 +13,18 @@ using AgentId = int;   ///< Robot id, as written in scenario files (any int, uni
 using TaskId = int;    ///< Task id, as written in scenario files (any int, unique).
 using Time = int;      ///< Discrete planning step t = 0, 1, ...
 
+/// A grid cell [x, y]: x the column from the left, y the row from the bottom (ROS map frame);
+/// ordered by y, then x (the order of grid states).
+struct Cell {
+  int x = 0;
+  int y = 0;
+  bool operator==(const Cell& o) const { return x == o.x && y == o.y; }
+  bool operator!=(const Cell& o) const { return !(*this == o); }
+  bool operator<(const Cell& o) const { return y != o.y ? y < o.y : x < o.x; }
+};
+
+inline int manhattanDistance(const Cell& a, const Cell& b) {
+  return (a.x > b.x ? a.x - b.x : b.x - a.x) + (a.y > b.y ? a.y - b.y : b.y - a.y);
+}
+
 }  // namespace dtpp

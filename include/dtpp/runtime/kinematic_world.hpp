@@ -12,15 +12,10 @@
 
 #include "dtpp/core/loop/grid_world_sim.hpp"
 #include "dtpp/core/scenario.hpp"
+#include "dtpp/runtime/robot_link.hpp"
 
 namespace dtpp {
 
-/// What a robot learns when step t completes: its cell at t + 1 and its observation o_{t+1}.
-struct RobotArrival {
-  Time step = 0;
-  Cell cell;
-  ObsId observation = 0;
-};
 
 class KinematicWorld {
  public:
@@ -51,6 +46,20 @@ class KinematicWorld {
   std::map<AgentId, Cell> cells_;
   std::map<AgentId, ActionId> pending_;
   std::map<Time, std::map<AgentId, RobotArrival>> arrivals_;
+};
+
+/// RobotLink straight onto a shared KinematicWorld.
+class KinematicRobotLink : public RobotLink {
+ public:
+  KinematicRobotLink(KinematicWorld& world, AgentId id) : world_(world), id_(id) {}
+  void command(Time t, const Cell&, ActionId action, const Cell&) override {
+    world_.submit(id_, t, action);
+  }
+  std::optional<RobotArrival> arrival(Time t) override { return world_.arrival(id_, t); }
+
+ private:
+  KinematicWorld& world_;
+  AgentId id_;
 };
 
 }  // namespace dtpp

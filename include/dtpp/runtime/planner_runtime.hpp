@@ -21,6 +21,9 @@
 //     action (the others compute it themselves if the host is gone: Loc_res is deterministic);
 //     frozen robots stay and nobody moves into the cell of a robot that stays (holdBackMoves).
 //  7. Command the robot and wait until it has arrived and observed.
+// Where each part lives (docs/runtime.md): message_store (receive, await, resend, purge),
+// membership (incarnations, barrier, exclusion), task_relay (1), joint_actions (3, 6),
+// admission (join and admission), team_wire (the LCM edge), team_step.cpp (the steps).
 // Lost messages: a robot waiting for a message re-requests it (ack_t RESEND) every
 // resend_period and re-publishes its own latest message; duplicates are ignored.
 // Rejoin: a robot that (re)starts while the team runs sends JOIN; the lowest-id member admits it
@@ -37,8 +40,8 @@
 
 #include "dtpp/comm/team_transport.hpp"
 #include "dtpp/core/loop/closed_loop.hpp"
-#include "dtpp/runtime/distributed_max_sum.hpp"
 #include "dtpp/runtime/robot_link.hpp"
+#include "dtpp/runtime/runtime_clock.hpp"
 #include "dtpp/runtime/runtime_team_state.hpp"
 
 namespace dtpp {
@@ -92,6 +95,9 @@ struct RuntimeOptions {
   /// > 0: at die_at_step / die_point stall this long (no polling, no heartbeats) instead of
   /// dying: a false suspicion for the others.
   std::chrono::milliseconds debug_stall{0};
+  /// Source of every timeout and period; nullptr: the steady clock. A test clock
+  /// (ManualRuntimeClock) lets a test drive time.
+  std::shared_ptr<RuntimeClock> clock;
 };
 
 /// What one robot decided at one step (compared against dtpp_run by the tests).
@@ -104,7 +110,7 @@ struct RuntimeStepRecord {
   double expected_pure_reward = 0.0;
   int maxsum_iterations = 0;
   bool digests_agree = true;
-  double step_seconds = 0.0;     ///< barrier to command, wall clock
+  double step_seconds = 0.0;     ///< barrier to command, RuntimeOptions::clock
   std::vector<AgentId> members;  ///< agreed member set V_t
   int attempts = 1;              ///< times the step's agreement ran (restarts + 1)
   std::int64_t task_digest = 0;  ///< digests held at the barrier (before the evidence of t - 1)

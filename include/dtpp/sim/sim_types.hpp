@@ -7,7 +7,6 @@
 #include <Eigen/Core>
 #include <algorithm>
 
-#include "dtpp/core/grid_world.hpp"
 #include "dtpp/core/types.hpp"
 
 namespace dtpp {

@@ -1,7 +1,9 @@
 #include "dtpp/core/allocation/max_sum_solver.hpp"
 
-#include <algorithm>
-#include <limits>
+#include <map>
+
+#include "dtpp/core/allocation/max_sum_agent.hpp"
+
 #include <stdexcept>
 
 namespace dtpp {
@@ -21,60 +23,26 @@ AllocationResult MaxSumSolver::solve(const AllocationProblem& problem) const {
   return solve(FactorGraph(problem));
 }
 
+// Every agent's MaxSumAgent over an in-process exchange: each round, every agent receives every
+// agent's batch (it reads only the messages addressed to its own nodes).
 AllocationResult MaxSumSolver::solve(const FactorGraph& graph) const {
-  const int num_agents = graph.numAgents();
-  const int num_tasks = graph.numTasks();
-  std::vector<VariableNode> variables;
-  variables.reserve(num_agents);
-  for (int a = 0; a < num_agents; ++a)
-    variables.push_back(graph.makeVariableNode(a, params_.damping, params_.tie_break));
-  std::vector<FactorNode> factors;
-  factors.reserve(num_tasks);
-  for (int k = 0; k < num_tasks; ++k) factors.push_back(graph.makeFactorNode(k, params_.damping));
-
-  FactorGraph::Choice choice(num_agents, -1), best_choice(num_agents, -1);
-  double best_value = -std::numeric_limits<double>::infinity();
-  AllocationResult result;
-  result.status = AllocationStatus::IterationLimit;
-  int iteration = 0;
-  while (iteration < params_.max_iterations) {
-    ++iteration;
-    double change = 0.0;
-    // Phase 1: all q messages (from the r messages of the previous iteration).
-    for (int a = 0; a < num_agents; ++a) {
-      const std::vector<QMessage> q = variables[a].computeMessages();
-      change = std::max(change, variables[a].lastChange());
-      // Messages come ascending by task id, the order of tasksOf(a).
-      const auto& memberships = graph.tasksOf(a);
-      for (size_t j = 0; j < q.size(); ++j) factors[memberships[j].task].receive(q[j]);
-    }
-    // Phase 2: all r messages.
-    for (int k = 0; k < num_tasks; ++k) {
-      const std::vector<RMessage> r = factors[k].computeMessages();
-      change = std::max(change, factors[k].lastChange());
-      const auto& candidates = graph.candidatesOf(k);
-      for (size_t j = 0; j < r.size(); ++j) variables[candidates[j]].receive(r[j]);
-    }
-    // Decisions (eq. for m^i*), scored on the factor tables for the anytime choice.
-    for (int a = 0; a < num_agents; ++a) {
-      const std::optional<TaskId> task = variables[a].decide();
-      choice[a] = task ? graph.taskIndex(*task) : -1;
-    }
-    const double value = graph.value(choice);
-    if (!params_.anytime || value > best_value) {
-      best_value = value;
-      best_choice = choice;
-      result.best_iteration = iteration;
-    }
-    if (change <= params_.tolerance) {
-      result.status = AllocationStatus::Converged;
-      break;
-    }
+  if (graph.numAgents() == 0) {  // nothing to decide: converged at once
+    AllocationResult result;
+    result.status = AllocationStatus::Converged;
+    result.iterations = 1;
+    result.best_iteration = 1;
+    result.objective = evaluateAssignment(graph.problem(), result.assignment);
+    return result;
   }
-  result.iterations = iteration;
-  result.assignment = graph.toAssignment(best_choice);
-  result.objective = evaluateAssignment(graph.problem(), result.assignment);
-  return result;
+  std::vector<MaxSumAgent> agents;
+  agents.reserve(graph.numAgents());
+  for (int a = 0; a < graph.numAgents(); ++a) agents.emplace_back(graph, graph.agentId(a), params_);
+  std::map<AgentId, MaxSumRound> batches;
+  while (!agents.front().done()) {
+    for (int a = 0; a < graph.numAgents(); ++a) batches[graph.agentId(a)] = agents[a].outgoing();
+    for (MaxSumAgent& agent : agents) agent.receive(batches);
+  }
+  return agents.front().result();
 }
 
 }  // namespace dtpp

@@ -7,14 +7,11 @@
 
 namespace dtpp {
 
-namespace {
-// First generated id: above every scripted id.
 TaskId firstGeneratedId(const Scenario& s) {
   TaskId id = 0;
   for (const TaskSpec& t : s.tasks) id = std::max(id, t.id);
   return id + 1;
 }
-}  // namespace
 
 TaskBook::TaskBook(const Scenario& scenario, PolicyLibrary& library)
     : scenario_(scenario), library_(library) {
@@ -38,12 +35,16 @@ void TaskBook::add(const TaskSpec& task, Time now, const std::map<AgentId, Cell>
 }
 
 void TaskBook::update(Time t, const std::map<AgentId, Cell>& cells) {
+  update(t, cells, generator_ ? &*generator_ : nullptr);
+}
+
+void TaskBook::update(Time t, const std::map<AgentId, Cell>& cells, TaskGenerator* generator) {
   for (const TaskSpec& task : scenario_.tasks)
     if (task.t0 == t) add(task, t, cells);
-  if (generator_) {
+  if (generator) {
     int alive = 0;
     for (const auto& [id, a] : tasks_) alive += a.task.t0 <= t && t < a.task.tf;
-    for (const TaskSpec& task : generator_->generate(t, alive)) add(task, t, cells);
+    for (const TaskSpec& task : generator->generate(t, alive)) add(task, t, cells);
   }
 }
 

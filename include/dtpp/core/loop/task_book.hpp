@@ -28,6 +28,9 @@ struct CollectedReward {
   double reward = 0.0;
 };
 
+/// The first id of generated tasks: above every scripted id of the scenario.
+TaskId firstGeneratedId(const Scenario& scenario);
+
 class TaskBook {
  public:
   TaskBook(const Scenario& scenario, PolicyLibrary& library);
@@ -35,6 +38,9 @@ class TaskBook {
   /// Adds the tasks that start at t (scenario list, then the generator) and records arrivals of
   /// robots already in their goal sets. Call once per t, before planning.
   void update(Time t, const std::map<AgentId, Cell>& cells);
+  /// The same with a generator held by the caller (nullptr: scenario tasks only) instead of the
+  /// book's own (RuntimeTeamState keeps it so that it can replay it after a state transfer).
+  void update(Time t, const std::map<AgentId, Cell>& cells, TaskGenerator* generator);
   /// Records arrivals at time t (after the step that led to t) and pays out the tasks with
   /// tf == t, which leave the book.
   std::vector<CollectedReward> advance(Time t, const std::map<AgentId, Cell>& cells);

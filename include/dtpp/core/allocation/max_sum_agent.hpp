@@ -1,0 +1,75 @@
+#pragma once
+// Max-sum as one agent runs it (paper eqs. for q and r, Algorithm "Task Allocation with
+// max-sum"): the agent hosts its own variable node and the factor nodes of the tasks for which it
+// is the lowest-id candidate. It is a round-by-round state machine: publish outgoing(), deliver
+// every agent's batch of the same round with receive(), until done(). Per iteration there are
+// two rounds (all q, then all r) plus a final decision round. Each batch also carries the sender's
+// "changed" flag and its latest decision (one task id): that small broadcast is what lets every
+// agent agree on termination and on the anytime choice.
+//
+// MaxSumSolver runs every agent of the graph over an in-process exchange, and the decentralized
+// runtime runs one per robot over the network (runDistributedMaxSum): the same code, so the
+// results are bit-identical by construction.
+
+#include <limits>
+#include <map>
+#include <optional>
+#include <vector>
+
+#include "dtpp/core/allocation/allocation_result.hpp"
+#include "dtpp/core/allocation/factor_graph.hpp"
+#include "dtpp/core/allocation/max_sum_solver.hpp"
+
+namespace dtpp {
+
+enum class MaxSumPhase { kQ = 0, kR = 1, kDecision = 2 };
+
+/// What one agent sends in one round.
+struct MaxSumRound {
+  MaxSumPhase phase = MaxSumPhase::kQ;
+  int iteration = 1;
+  bool changed = false;
+  std::optional<TaskId> decision;  ///< kQ: after the previous iteration; kDecision: final
+  std::vector<QMessage> q;         ///< kQ only: this agent's variable to factor hosts
+  std::vector<RMessage> r;         ///< kR only: this agent's factors to variables
+};
+
+/// Agent hosting factor k: its lowest-id candidate, or nullopt for a task without candidates.
+std::optional<AgentId> factorHost(const FactorGraph& graph, int k);
+
+class MaxSumAgent {
+ public:
+  /// `self` must be an agent of the graph (std::invalid_argument otherwise); the graph must
+  /// outlive the agent. Parameters are validated like MaxSumSolver's.
+  MaxSumAgent(const FactorGraph& graph, AgentId self, const MaxSumParams& params);
+
+  /// The batch to publish in the current round.
+  const MaxSumRound& outgoing() const { return out_; }
+  /// Every agent's batch of the current round (ours included); messages addressed to other
+  /// agents are ignored. Moves to the next round.
+  void receive(const std::map<AgentId, MaxSumRound>& batches);
+  bool done() const { return done_; }
+  /// Valid once done(); the same on every agent.
+  AllocationResult result() const;
+
+ private:
+  void startIteration();
+  void record(int iteration, const std::map<AgentId, MaxSumRound>& batches);
+
+  const FactorGraph& graph_;
+  AgentId self_;
+  MaxSumParams params_;
+  VariableNode variable_;
+  std::map<TaskId, FactorNode> factors_;  // hosted, by task id
+  MaxSumRound out_;
+  std::optional<TaskId> decision_;  // after the last completed iteration
+  int iteration_ = 0;
+  bool q_changed_ = false;
+  bool done_ = false;
+  AllocationStatus status_ = AllocationStatus::IterationLimit;
+  FactorGraph::Choice best_;
+  double best_value_ = -std::numeric_limits<double>::infinity();
+  int best_iteration_ = 0;
+};
+
+}  // namespace dtpp

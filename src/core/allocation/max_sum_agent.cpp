@@ -1,0 +1,117 @@
+#include "dtpp/core/allocation/max_sum_agent.hpp"
+
+#include <stdexcept>
+
+namespace dtpp {
+
+std::optional<AgentId> factorHost(const FactorGraph& graph, int k) {
+  const auto& candidates = graph.candidatesOf(k);
+  if (candidates.empty()) return std::nullopt;
+  AgentId host = graph.agentId(candidates[0]);
+  for (int a : candidates) host = std::min(host, graph.agentId(a));
+  return host;
+}
+
+namespace {
+
+int agentIndexOrThrow(const FactorGraph& graph, AgentId self) {
+  const int me = graph.agentIndex(self);
+  if (me < 0) throw std::invalid_argument("MaxSumAgent: robot is not an agent of the graph");
+  return me;
+}
+
+bool anyChanged(const std::map<AgentId, MaxSumRound>& batches) {
+  for (const auto& [id, b] : batches)
+    if (b.changed) return true;
+  return false;
+}
+
+}  // namespace
+
+MaxSumAgent::MaxSumAgent(const FactorGraph& graph, AgentId self, const MaxSumParams& params)
+    : graph_(graph),
+      self_(self),
+      params_(MaxSumSolver(params).params()),  // throws for bad parameters
+      variable_(graph.makeVariableNode(agentIndexOrThrow(graph, self), params.damping,
+                                       params.tie_break)),
+      best_(graph.numAgents(), -1) {
+  for (int k = 0; k < graph.numTasks(); ++k)
+    if (factorHost(graph, k) == self)
+      factors_.emplace(graph.taskId(k), graph.makeFactorNode(k, params.damping));
+  startIteration();
+}
+
+// Round Q: this agent's q messages, and the decision of the previous iteration.
+void MaxSumAgent::startIteration() {
+  ++iteration_;
+  out_ = MaxSumRound{MaxSumPhase::kQ, iteration_, false, decision_, variable_.computeMessages(),
+                     {}};
+  out_.changed = variable_.lastChange() > params_.tolerance;
+}
+
+// The anytime rule on the decisions of iteration `iteration`: keep the first best.
+void MaxSumAgent::record(int iteration, const std::map<AgentId, MaxSumRound>& batches) {
+  FactorGraph::Choice choice(graph_.numAgents(), -1);
+  for (int a = 0; a < graph_.numAgents(); ++a) {
+    const auto& d = batches.at(graph_.agentId(a)).decision;
+    choice[a] = d ? graph_.taskIndex(*d) : -1;
+  }
+  const double value = graph_.value(choice);
+  if (!params_.anytime || value > best_value_) {
+    best_value_ = value;
+    best_ = choice;
+    best_iteration_ = iteration;
+  }
+}
+
+void MaxSumAgent::receive(const std::map<AgentId, MaxSumRound>& batches) {
+  if (done_) return;
+  switch (out_.phase) {
+    case MaxSumPhase::kQ: {
+      if (iteration_ > 1) record(iteration_ - 1, batches);
+      for (const auto& [sender, batch] : batches)
+        for (const QMessage& q : batch.q) {
+          auto f = factors_.find(q.task);
+          if (f != factors_.end()) f->second.receive(q);
+        }
+      q_changed_ = anyChanged(batches);
+      // Round R: the hosted factors' r messages.
+      out_ = MaxSumRound{MaxSumPhase::kR, iteration_, false, std::nullopt, {}, {}};
+      for (auto& [task, factor] : factors_) {
+        for (const RMessage& r : factor.computeMessages()) out_.r.push_back(r);
+        out_.changed = out_.changed || factor.lastChange() > params_.tolerance;
+      }
+      break;
+    }
+    case MaxSumPhase::kR: {
+      for (const auto& [sender, batch] : batches)
+        for (const RMessage& r : batch.r)
+          if (r.agent == self_) variable_.receive(r);
+      decision_ = variable_.decide();
+      const bool converged = !q_changed_ && !anyChanged(batches);
+      if (converged) status_ = AllocationStatus::Converged;
+      if (converged || iteration_ == params_.max_iterations) {
+        out_ = MaxSumRound{MaxSumPhase::kDecision, iteration_, false, decision_, {}, {}};
+      } else {
+        startIteration();
+      }
+      break;
+    }
+    case MaxSumPhase::kDecision:
+      record(iteration_, batches);
+      done_ = true;
+      break;
+  }
+}
+
+AllocationResult MaxSumAgent::result() const {
+  AllocationResult result;
+  result.status = status_;
+  result.iterations = iteration_;
+  result.best_iteration = best_iteration_;
+  result.assignment = graph_.toAssignment(best_);
+  result.objective = evaluateAssignment(graph_.problem(), result.assignment);
+  return result;
+}
+
+}  // namespace dtpp

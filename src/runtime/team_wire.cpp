@@ -1,0 +1,264 @@
+#include "dtpp/runtime/team_wire.hpp"
+
+#include <dtpp_lcm/ack_t.hpp>
+#include <dtpp_lcm/barrier_t.hpp>
+#include <dtpp_lcm/heartbeat_t.hpp>
+#include <dtpp_lcm/join_request_t.hpp>
+#include <dtpp_lcm/maxsum_batch_t.hpp>
+#include <dtpp_lcm/resolution_t.hpp>
+#include <dtpp_lcm/task_announce_t.hpp>
+
+#include <climits>
+
+#include "dtpp/runtime/task_wire.hpp"
+
+namespace dtpp {
+
+namespace {
+
+constexpr std::int32_t kNoTask = INT32_MIN;
+
+Peer peerOf(const dtpp_lcm::header_t& h) {
+  return {h.sender, h.incarnation};
+}
+
+dtpp_lcm::cell_t toWire(const Cell& c) {
+  dtpp_lcm::cell_t out{};
+  out.x = c.x;
+  out.y = c.y;
+  return out;
+}
+
+Cell fromWire(const dtpp_lcm::cell_t& c) {
+  return {c.x, c.y};
+}
+
+dtpp_lcm::maxsum_batch_t toWire(Time t, const MaxSumRound& r, const FactorGraph& graph) {
+  dtpp_lcm::maxsum_batch_t b{};
+  b.step = t;
+  b.iteration = r.iteration;
+  b.changed = r.changed ? 1 : 0;
+  b.phase = static_cast<std::int8_t>(r.phase);
+  b.decision = r.decision ? *r.decision : kNoTask;
+  for (const QMessage& q : r.q) {
+    dtpp_lcm::maxsum_entry_t e{};
+    e.kind = dtpp_lcm::maxsum_entry_t::KIND_Q;
+    e.receiver = *factorHost(graph, graph.taskIndex(q.task));
+    e.task = q.task;
+    e.values = {q.chose, q.not_chose};
+    b.entries.push_back(e);
+  }
+  for (const RMessage& m : r.r) {
+    dtpp_lcm::maxsum_entry_t e{};
+    e.kind = dtpp_lcm::maxsum_entry_t::KIND_R;
+    e.receiver = m.agent;
+    e.task = m.task;
+    e.values = {m.chose, m.not_chose};
+    b.entries.push_back(e);
+  }
+  return b;
+}
+
+// Keeps only the entries addressed to `self`: a robot reads messages of its own nodes only.
+MaxSumRound fromWire(const dtpp_lcm::maxsum_batch_t& b, AgentId sender, AgentId self) {
+  MaxSumRound r;
+  r.phase = static_cast<MaxSumPhase>(b.phase);
+  r.iteration = b.iteration;
+  r.changed = b.changed != 0;
+  if (b.decision != kNoTask) r.decision = b.decision;
+  for (const auto& e : b.entries) {
+    if (e.receiver != self || e.values.size() != 2) continue;
+    if (e.kind == dtpp_lcm::maxsum_entry_t::KIND_Q)
+      r.q.push_back({sender, e.task, e.values[0], e.values[1]});
+    else
+      r.r.push_back({e.task, self, e.values[0], e.values[1]});
+  }
+  return r;
+}
+
+dtpp_lcm::ack_t ack(TeamChannel channel, std::int8_t kind) {
+  dtpp_lcm::ack_t a{};
+  a.kind = kind;
+  a.channel = static_cast<std::int8_t>(channel);
+  return a;
+}
+
+// ack_t carries four messages; `iteration` and `target` mean something else in each.
+void dispatchAck(const dtpp_lcm::ack_t& m, AgentId self, const TeamHandlers& h) {
+  const Peer from = peerOf(m.header);
+  if (m.kind == dtpp_lcm::ack_t::KIND_RESEND) {
+    if (m.target == self && h.resend)
+      h.resend(from, {static_cast<TeamChannel>(m.channel), m.target, m.step, m.iteration});
+    return;
+  }
+  switch (static_cast<TeamChannel>(m.channel)) {
+    case TeamChannel::kAck:  // ready(t): target = the admitted robot, or the sender for none
+      if (m.iteration == kReadyRound && h.ready) {
+        ReadyMessage r{m.step, m.header.sender, std::nullopt};
+        if (m.target != m.header.sender) r.admitted = m.target;
+        h.ready(from, r);
+      }
+      break;
+    case TeamChannel::kTask:  // iteration = the task id
+      if (m.target == self && h.task_ack) h.task_ack(from, {m.step, m.target, m.iteration});
+      break;
+    case TeamChannel::kState:
+      if (m.target == self && h.transfer_ack) h.transfer_ack(from, {m.step, m.target});
+      break;
+    default:
+      break;
+  }
+}
+
+template <typename Msg, typename Deliver>
+void subscribeAccepted(TeamTransport& t, const TeamHandlers& h, Deliver deliver) {
+  t.subscribe<Msg>([h, deliver](const Msg& m) {
+    if (h.accept && !h.accept(peerOf(m.header))) return;
+    deliver(m);
+  });
+}
+
+}  // namespace
+
+TeamWire::TeamWire(TeamTransport& transport, AgentId self) : transport_(transport), self_(self) {}
+
+void TeamWire::subscribe(TeamHandlers h) {
+  const AgentId self = self_;
+  subscribeAccepted<dtpp_lcm::barrier_t>(transport_, h, [h](const dtpp_lcm::barrier_t& m) {
+    if (!h.barrier) return;
+    BarrierMessage b{m.step,        m.header.sender,  fromWire(m.cell),
+                     m.action,      m.observation,    m.task_digest,
+                     m.belief_digest, {m.members.begin(), m.members.end()}};
+    h.barrier(peerOf(m.header), b);
+  });
+  subscribeAccepted<dtpp_lcm::maxsum_batch_t>(
+      transport_, h, [h, self](const dtpp_lcm::maxsum_batch_t& m) {
+        if (h.max_sum)
+          h.max_sum(peerOf(m.header),
+                    {m.step, m.header.sender, fromWire(m, m.header.sender, self)});
+      });
+  subscribeAccepted<dtpp_lcm::resolution_t>(transport_, h, [h](const dtpp_lcm::resolution_t& m) {
+    if (h.resolution)
+      h.resolution(peerOf(m.header),
+                   {m.step, m.host, m.input_digest, {m.members.begin(), m.members.end()},
+                    {m.actions.begin(), m.actions.end()}});
+  });
+  subscribeAccepted<dtpp_lcm::heartbeat_t>(transport_, h, [h](const dtpp_lcm::heartbeat_t& m) {
+    if (h.heartbeat) h.heartbeat(peerOf(m.header), {m.step, m.phase, fromWire(m.cell)});
+  });
+  transport_.subscribe<dtpp_lcm::join_request_t>([h](const dtpp_lcm::join_request_t& m) {
+    if (!h.join) return;
+    JoinRequestMessage j;
+    if (m.cell_known == 1) j.cell = fromWire(m.cell);
+    h.join(peerOf(m.header), j);
+  });
+  subscribeAccepted<dtpp_lcm::task_announce_t>(
+      transport_, h, [h](const dtpp_lcm::task_announce_t& m) {
+        if (!h.announcement) return;
+        TaskAnnouncement a{m.step, {}};
+        for (const auto& wire : m.tasks) a.tasks.push_back(fromLcmTask(wire));
+        h.announcement(peerOf(m.header), a);
+      });
+  transport_.subscribe<dtpp_lcm::state_transfer_t>(
+      [h, self](const dtpp_lcm::state_transfer_t& m) {
+        if (m.receiver == self && h.transfer) h.transfer(m);
+      });
+  subscribeAccepted<dtpp_lcm::ack_t>(transport_, h,
+                                     [h, self](const dtpp_lcm::ack_t& m) { dispatchAck(m, self, h); });
+}
+
+void TeamWire::publish(const BarrierMessage& m) {
+  dtpp_lcm::barrier_t b{};
+  b.step = m.step;
+  b.cell = toWire(m.cell);
+  b.action = m.action;
+  b.observation = m.observation;
+  b.task_digest = m.task_digest;
+  b.belief_digest = m.state_digest;
+  b.members.assign(m.members.begin(), m.members.end());
+  transport_.publish(b);
+}
+
+void TeamWire::publish(Time step, const MaxSumRound& round, const FactorGraph& graph) {
+  transport_.publish(toWire(step, round, graph));
+}
+
+std::function<void()> TeamWire::publisher(Time step, const MaxSumRound& round,
+                                         const FactorGraph& graph) {
+  return [this, b = toWire(step, round, graph)] { transport_.publish(b); };
+}
+
+MaxSumRound TeamWire::ownView(const MaxSumRound& round, const FactorGraph& graph, AgentId self) {
+  return fromWire(toWire(0, round, graph), self, self);
+}
+
+void TeamWire::publish(const ResolutionMessage& m) {
+  dtpp_lcm::resolution_t r{};
+  r.step = m.step;
+  r.host = m.host;
+  r.input_digest = m.input_digest;
+  r.members.assign(m.members.begin(), m.members.end());
+  r.actions.assign(m.actions.begin(), m.actions.end());
+  transport_.publish(r);
+}
+
+void TeamWire::publish(const ReadyMessage& m) {
+  dtpp_lcm::ack_t a = ack(TeamChannel::kAck, dtpp_lcm::ack_t::KIND_ACK);
+  a.target = m.admitted.value_or(self_);
+  a.step = m.step;
+  a.iteration = kReadyRound;
+  transport_.publish(a);
+}
+
+void TeamWire::publish(const ResendRequest& m) {
+  dtpp_lcm::ack_t a = ack(m.channel, dtpp_lcm::ack_t::KIND_RESEND);
+  a.target = m.target;
+  a.step = m.step;
+  a.iteration = m.round;
+  transport_.publish(a);
+}
+
+void TeamWire::publish(const HeartbeatMessage& m) {
+  dtpp_lcm::heartbeat_t hb{};
+  hb.step = m.step;
+  hb.phase = m.phase;
+  hb.cell = toWire(m.cell);
+  transport_.publish(hb);
+}
+
+void TeamWire::publish(const TaskAnnouncement& m) {
+  dtpp_lcm::task_announce_t a{};
+  a.step = m.step;
+  for (const TaskSpec& k : m.tasks) a.tasks.push_back(toLcmTask(k));
+  transport_.publish(a);
+}
+
+void TeamWire::publish(const TaskAck& m) {
+  dtpp_lcm::ack_t a = ack(TeamChannel::kTask, dtpp_lcm::ack_t::KIND_ACK);
+  a.target = m.announcer;
+  a.step = m.step;
+  a.iteration = m.task;
+  transport_.publish(a);
+}
+
+void TeamWire::publish(const TransferAck& m) {
+  dtpp_lcm::ack_t a = ack(TeamChannel::kState, dtpp_lcm::ack_t::KIND_ACK);
+  a.target = m.transfer_sender;
+  a.step = m.step;
+  a.iteration = -1;
+  transport_.publish(a);
+}
+
+void TeamWire::publish(const JoinRequestMessage& m) {
+  dtpp_lcm::join_request_t j{};
+  j.last_step = -1;
+  j.cell_known = m.cell ? 1 : 0;
+  if (m.cell) j.cell = toWire(*m.cell);
+  transport_.publish(j);
+}
+
+void TeamWire::publish(const dtpp_lcm::state_transfer_t& part) {
+  transport_.publish(part);
+}
+
+}  // namespace dtpp
