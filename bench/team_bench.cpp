@@ -42,6 +42,7 @@
 #include "dtpp/comm/multicast_route.hpp"
 #include "dtpp/core/error.hpp"
 #include "dtpp/core/task_synthesis.hpp"
+#include "dtpp/runtime/kinematic_world.hpp"
 #include "dtpp/runtime/planner_runtime.hpp"
 
 #ifndef DTPP_BENCH_DATA_DIR

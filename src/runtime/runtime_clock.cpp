@@ -14,12 +14,14 @@ void SteadyRuntimeClock::sleepFor(Duration d) {
 
 RuntimeClock::TimePoint ManualRuntimeClock::now() {
   std::lock_guard<std::mutex> lock(mutex_);
-  return std::chrono::steady_clock::now() + offset_;
+  const TimePoint t = now_;
+  now_ += per_read_;
+  return t;
 }
 
 void ManualRuntimeClock::advance(Duration d) {
   std::lock_guard<std::mutex> lock(mutex_);
-  offset_ += d;
+  now_ += d;
 }
 
 std::shared_ptr<RuntimeClock> steadyRuntimeClock() {

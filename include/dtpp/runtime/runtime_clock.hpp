@@ -26,17 +26,20 @@ class SteadyRuntimeClock : public RuntimeClock {
   void sleepFor(Duration d) override;
 };
 
-/// The steady clock plus a test-controlled offset: advance() moves time forward at once, and
-/// sleepFor() advances instead of sleeping. Thread-safe.
+/// Test time that moves only when told: advance() moves it forward at once, sleepFor() advances
+/// instead of sleeping, and every now() advances it by `per_read` after reading (so that a loop
+/// that waits in polls sees time pass without real waiting). Thread-safe.
 class ManualRuntimeClock : public RuntimeClock {
  public:
+  explicit ManualRuntimeClock(Duration per_read = Duration(0)) : per_read_(per_read) {}
   TimePoint now() override;
   void sleepFor(Duration d) override { advance(d); }
   void advance(Duration d);
 
  private:
   std::mutex mutex_;
-  Duration offset_{0};
+  Duration per_read_;
+  TimePoint now_{};
 };
 
 /// The process-wide steady clock (RuntimeOptions::clock when none is given).

@@ -1,0 +1,76 @@
+// TeamWire: every domain message survives the LCM edge, and the four meanings of ack_t (ready,
+// task ack, transfer ack, resend request) arrive as four different messages.
+
+#include "dtpp/runtime/team_wire.hpp"
+
+#include <gtest/gtest.h>
+
+#include "protocol_parts.hpp"
+
+namespace dtpp {
+namespace {
+
+struct Received {
+  std::vector<ReadyMessage> readys;
+  std::vector<TaskAck> task_acks;
+  std::vector<TransferAck> transfer_acks;
+  std::vector<ResendRequest> resends;
+  std::vector<BarrierMessage> barriers;
+};
+
+TEST(TeamWire, AckMeaningsArriveApart) {
+  auto bus = std::make_shared<MemoryBus>();
+  const std::vector<AgentId> agents{1, 2, 3};
+  MemoryTransport a(bus, test::RobotParts::config(1, agents));
+  MemoryTransport b(bus, test::RobotParts::config(2, agents));
+  TeamWire wa(a, 1), wb(b, 2);
+  Received got;
+  TeamHandlers h;
+  h.ready = [&](const Peer& p, const ReadyMessage& m) {
+    EXPECT_EQ(p.id, 1);
+    got.readys.push_back(m);
+  };
+  h.task_ack = [&](const Peer&, const TaskAck& m) { got.task_acks.push_back(m); };
+  h.transfer_ack = [&](const Peer&, const TransferAck& m) { got.transfer_acks.push_back(m); };
+  h.resend = [&](const Peer&, const ResendRequest& m) { got.resends.push_back(m); };
+  h.barrier = [&](const Peer&, const BarrierMessage& m) { got.barriers.push_back(m); };
+  wb.subscribe(h);
+
+  wa.publish(ReadyMessage{4, 1, std::nullopt});
+  wa.publish(ReadyMessage{5, 1, AgentId{3}});
+  wa.publish(TaskAck{6, 2, 17});
+  wa.publish(TaskAck{6, 3, 18});  // to robot 3: not for b
+  wa.publish(TransferAck{7, 2});
+  wa.publish(ResendRequest{TeamChannel::kMaxSum, 2, 8, 5});
+  BarrierMessage bm = test::barrierOf(1, 9, {1, 2});
+  bm.action = 3;
+  bm.observation = 2;
+  bm.task_digest = -5;
+  bm.state_digest = 123456789012345;
+  wa.publish(bm);
+  ASSERT_TRUE(b.spinUntil([&] { return !got.barriers.empty(); }, std::chrono::seconds(5)));
+
+  ASSERT_EQ(got.readys.size(), 2u);
+  EXPECT_EQ(got.readys[0].step, 4);
+  EXPECT_EQ(got.readys[0].admitted, std::nullopt);
+  EXPECT_EQ(got.readys[1].admitted, std::optional<AgentId>(3));
+  ASSERT_EQ(got.task_acks.size(), 1u);
+  EXPECT_EQ(got.task_acks[0].task, 17);
+  EXPECT_EQ(got.task_acks[0].step, 6);
+  ASSERT_EQ(got.transfer_acks.size(), 1u);
+  EXPECT_EQ(got.transfer_acks[0].step, 7);
+  ASSERT_EQ(got.resends.size(), 1u);
+  EXPECT_EQ(got.resends[0].channel, TeamChannel::kMaxSum);
+  EXPECT_EQ(got.resends[0].round, 5);
+  const BarrierMessage& r = got.barriers[0];
+  EXPECT_EQ(r.sender, 1);
+  EXPECT_EQ(r.cell, (Cell{1, 0}));
+  EXPECT_EQ(r.action, 3);
+  EXPECT_EQ(r.observation, 2);
+  EXPECT_EQ(r.task_digest, -5);
+  EXPECT_EQ(r.state_digest, 123456789012345);
+  EXPECT_EQ(r.members, (std::vector<AgentId>{1, 2}));
+}
+
+}  // namespace
+}  // namespace dtpp
