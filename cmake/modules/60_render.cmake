@@ -6,7 +6,7 @@ find_package(Freetype REQUIRED)
 find_package(PNG REQUIRED)
 
 dtpp_library(NAME dtpp_render DIR src/render
-             DEPS dtpp_model PkgConfig::OSMESA Freetype::Freetype PNG::PNG
+             DEPS dtpp_model dtpp_loop PkgConfig::OSMESA Freetype::Freetype PNG::PNG
                   nlohmann_json::nlohmann_json Eigen3::Eigen)
 # The library already owns the target name dtpp_render; the executable keeps it as file name.
 dtpp_tool(NAME dtpp_render_tool SOURCE src/tools/dtpp_render_main.cpp

@@ -31,7 +31,7 @@ std::string where(const Trace& trace, const TraceRecord& rec) {
 
 ActionId checkedAction(const Trace& trace, const TraceRecord& rec, size_t robot_index,
                        bool next = false) {
-  const TraceRobot& rb = rec.robots[robot_index];
+  const TraceRecordRobot& rb = rec.robots[robot_index];
   const std::optional<std::string>& name = next ? rb.next_action : rb.action;
   if (!name) return grid_action::kIdle;
   const ActionId a = parseGridAction(*name);
@@ -43,7 +43,7 @@ ActionId checkedAction(const Trace& trace, const TraceRecord& rec, size_t robot_
   return a;
 }
 
-const TraceRobot* findRobot(const TraceRecord& rec, AgentId id, size_t* index) {
+const TraceRecordRobot* findRobot(const TraceRecord& rec, AgentId id, size_t* index) {
   for (size_t i = 0; i < rec.robots.size(); ++i)
     if (rec.robots[i].id == id) {
       *index = i;
@@ -81,7 +81,7 @@ GridSceneState sceneStateFromTrace(const Scenario& scenario, const Trace& trace,
   st.belief = rec.belief;
 
   for (size_t i = 0; i < rec.robots.size(); ++i) {
-    const TraceRobot& tr = rec.robots[i];
+    const TraceRecordRobot& tr = rec.robots[i];
     const std::string field = "robots[" + std::to_string(i) + "]";
     const AgentSpec* spec = scenario.agent(tr.id);
     if (!spec)
@@ -122,7 +122,7 @@ GridSceneState sceneStateFromTrace(const Scenario& scenario, const Trace& trace,
   }
 
   for (size_t i = 0; i < rec.tasks.size(); ++i) {
-    const TraceTask& tt = rec.tasks[i];
+    const TraceRecordTask& tt = rec.tasks[i];
     TaskView tv;
     tv.id = tt.id;
     tv.time_left = tt.time_left;

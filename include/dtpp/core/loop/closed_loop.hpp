@@ -11,35 +11,9 @@
 #include "dtpp/core/loop/grid_world_sim.hpp"
 #include "dtpp/core/loop/team_planner.hpp"
 #include "dtpp/core/loop/team_state.hpp"
+#include "dtpp/core/loop/trace.hpp"
 
 namespace dtpp {
-
-/// One line of the trace (README, "Trace format"): the state at t, the actions that led to it,
-/// and the plan made at t (commitments, next actions, expected pure rewards).
-struct TraceRobot {
-  AgentId id = 0;
-  Cell cell;
-  std::optional<ActionId> action;      ///< action of step t-1 (nullopt at t = 0)
-  std::optional<TaskId> commitment;    ///< commitment decided at t
-  ActionId next_action = 0;            ///< action decided at t
-};
-struct TraceTask {
-  TaskSpec task;
-  std::vector<AgentId> arrived;
-  double expected_pure_reward = 0.0;  ///< F_k at the allocation made at t (0 if not allocated)
-};
-struct TraceStep {
-  Time t = 0;
-  std::vector<TraceRobot> robots;
-  std::vector<TraceTask> tasks;
-  std::vector<double> belief;       ///< P(uncertain cell i blocked)
-  std::vector<bool> true_blocked;
-  std::vector<CollectedReward> rewards_collected;
-  int vertex_collisions = 0;
-  int swap_collisions = 0;
-  double expected_pure_reward = 0.0;  ///< sum of F_k at t
-  bool belief_consistent = true;      ///< false if evidence had zero probability under the model
-};
 
 struct EpisodeSummary {
   double collected_reward = 0.0;

@@ -1,4 +1,4 @@
-#include "dtpp/render/trace_reader.hpp"
+#include "dtpp/core/loop/trace_reader.hpp"
 
 #include <algorithm>
 #include <fstream>
@@ -72,7 +72,7 @@ TraceRecord parseRecord(const json& j, const LineReader& r, int line) {
   for (size_t i = 0; i < robots.size(); ++i) {
     const std::string p = LineReader::at("robots", i);
     const json& o = robots[i];
-    TraceRobot rb;
+    TraceRecordRobot rb;
     rb.id = r.asInt(r.require(o, "id", p), p + ".id");
     rb.cell = r.asCell(r.require(o, "cell", p), p + ".cell");
     if (const json* a = r.optional(o, "action"); a && !a->is_null()) {
@@ -85,7 +85,7 @@ TraceRecord parseRecord(const json& j, const LineReader& r, int line) {
     }
     if (const json* c = r.optional(o, "commitment"); c && !c->is_null())
       rb.commitment = r.asInt(*c, p + ".commitment");
-    for (const TraceRobot& other : rec.robots)
+    for (const TraceRecordRobot& other : rec.robots)
       if (other.id == rb.id) r.fail(p + ".id", o["id"], "duplicate robot id");
     rec.robots.push_back(rb);
   }
@@ -95,7 +95,7 @@ TraceRecord parseRecord(const json& j, const LineReader& r, int line) {
     for (size_t i = 0; i < tasks->size(); ++i) {
       const std::string p = LineReader::at("tasks", i);
       const json& o = (*tasks)[i];
-      TraceTask t;
+      TraceRecordTask t;
       t.id = r.asInt(r.require(o, "id", p), p + ".id");
       const json& goal = r.asArray(r.require(o, "goal", p), p + ".goal");
       for (size_t g = 0; g < goal.size(); ++g)
