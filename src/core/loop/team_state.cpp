@@ -30,35 +30,25 @@ std::pair<int, int> countCollisions(const std::map<AgentId, Cell>& before,
 
 TeamState::TeamState(const Scenario& scenario, const Momdp& execution_model,
                      PolicyLibrary& library, std::uint64_t seed)
-    : scenario_(withGeneratorSeed(scenario, seed)),
-      execution_model_(execution_model),
-      book_(scenario_, library),
-      belief_(priorBelief(scenario_.world)) {
-  for (const AgentSpec& a : scenario_.agents) cells_[a.id] = a.start;
-}
+    : execution_model_(execution_model), state_(scenario, execution_model, library, seed, true) {}
 
 void TeamState::begin() {
-  t_ = 0;
-  book_.update(0, cells_);
+  state_.begin();
 }
 
 StepEffects TeamState::apply(const StepOutcome& outcome) {
   StepEffects fx;
-  std::vector<RobotStepEvidence> evidence;
-  for (const auto& [id, from] : cells_) {
-    const ActionId a = outcome.actions.at(id);
-    if (a != execution_model_.idleAction()) fx.cost += scenario_.model.move_cost;
-    evidence.push_back({from, a, outcome.cells.at(id), outcome.observations.at(id)});
+  std::map<AgentId, RobotStepInput> inputs;
+  for (const auto& [id, from] : cells()) {
+    RobotStepInput& in = inputs[id];
+    in.kind = RobotStepInput::Kind::kAlive;
+    in.action = outcome.actions.at(id);
+    in.cell = outcome.cells.at(id);
+    in.observation = outcome.observations.at(id);
+    if (in.action != execution_model_.idleAction()) fx.cost += scenario().model.move_cost;
   }
-  const TeamBeliefUpdate up =
-      updateTeamBelief(execution_model_, scenario_.world, scenario_.model, belief_, evidence);
-  belief_ = up.posterior;
-  fx.belief_consistent = up.consistent;
-  std::tie(fx.vertex_collisions, fx.swap_collisions) = countCollisions(cells_, outcome.cells);
-  cells_ = outcome.cells;
-  ++t_;
-  fx.paid = book_.advance(t_, cells_);
-  book_.update(t_, cells_);
+  std::tie(fx.vertex_collisions, fx.swap_collisions) = countCollisions(cells(), outcome.cells);
+  fx.belief_consistent = state_.apply(inputs, &fx.paid);
   return fx;
 }
 
@@ -82,13 +72,13 @@ struct Fnv {
 
 std::uint64_t TeamState::beliefDigest() const {
   Fnv f;
-  for (int e = 0; e < belief_.size(); ++e) f.add(belief_[e]);
+  for (int e = 0; e < belief().size(); ++e) f.add(belief()[e]);
   return f.h;
 }
 
 std::uint64_t TeamState::taskDigest() const {
   Fnv f;
-  for (const auto& [id, a] : book_.tasks()) {
+  for (const auto& [id, a] : book().tasks()) {
     f.add(id);
     f.add(a.task.t0);
     f.add(a.task.tf);

@@ -1,14 +1,13 @@
 #pragma once
-// The state every robot of the team holds and updates identically (paper Algorithm "multi-robot
-// system planning" minus the planning itself): time, cells, the shared belief and the task set.
-// The offline ClosedLoop and each decentralized planner node apply the same step evidence through
-// this class, which is what makes them produce the same decisions.
+// The offline loop's view of the team state (paper Algorithm "multi-robot system planning" minus
+// the planning itself): the one SharedTeamState with every robot alive, plus the step's cost and
+// collisions. The decentralized runtime applies its evidence through the same SharedTeamState,
+// which is what makes it produce dtpp_run's decisions.
 
 #include <map>
 #include <vector>
 
-#include "dtpp/core/loop/task_book.hpp"
-#include "dtpp/core/loop/team_belief.hpp"
+#include "dtpp/core/loop/shared_team_state.hpp"
 
 namespace dtpp {
 
@@ -42,12 +41,11 @@ class TeamState {
   /// and payouts, new tasks. `outcome` must name every robot.
   StepEffects apply(const StepOutcome& outcome);
 
-  const Scenario& scenario() const { return scenario_; }
-  Time time() const { return t_; }
-  const std::map<AgentId, Cell>& cells() const { return cells_; }
-  const Belief& belief() const { return belief_; }
-  TaskBook& book() { return book_; }
-  const TaskBook& book() const { return book_; }
+  const Scenario& scenario() const { return state_.scenario(); }
+  Time time() const { return state_.time(); }
+  const std::map<AgentId, Cell>& cells() const { return state_.cells(); }
+  const Belief& belief() const { return state_.belief(); }
+  const TaskBook& book() const { return state_.book(); }
 
   /// Digests (FNV-1a 64) of the belief (bit patterns of the doubles) and of the task set (ids,
   /// t0, tf, goals, rewards, candidates, arrivals): two robots agree iff they are equal.
@@ -55,12 +53,8 @@ class TeamState {
   std::uint64_t taskDigest() const;
 
  private:
-  Scenario scenario_;
   const Momdp& execution_model_;
-  TaskBook book_;
-  Time t_ = 0;
-  std::map<AgentId, Cell> cells_;
-  Belief belief_;
+  SharedTeamState state_;
 };
 
 /// Mixes a run seed into the scenario's task generator seed (identity without a generator).
