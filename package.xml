@@ -33,6 +33,7 @@
   <depend>nlohmann-json-dev</depend>
   <depend>libode-dev</depend>
   <depend>lcm</depend>
+  <depend>libsodium-dev</depend>
   <depend>libosmesa6-dev</depend>
   <depend>libfreetype6-dev</depend>
   <depend>libpng-dev</depend>

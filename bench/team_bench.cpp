@@ -433,6 +433,7 @@ struct TeamSetup {
   int steps = 0;
   std::uint64_t seed = 1;
   int child_timeout_s = 1800;
+  bool auth = false;  // sign and check every message with a team key (issue 13)
 };
 
 [[noreturn]] void robotChild(const Models& m, const TeamSetup& setup, AgentId id, int fd) {
@@ -441,7 +442,9 @@ struct TeamSetup {
   try {
     LcmTransportOptions o;
     o.url = setup.url;
-    LcmTransport transport(transportConfig(setup.team, id, agentIds(m.scenario)), o);
+    TransportConfig tc = transportConfig(setup.team, id, agentIds(m.scenario));
+    if (setup.auth) tc.auth.key = TeamKey{0x5e, 0xc0, 0xde};  // any fixed key will do
+    LcmTransport transport(tc, o);
     PolicyLibrary library(m.planning, m.scenario.world, synthesisOptions(m.scenario.planner));
     TrafficSnapshot start = TrafficSnapshot::of(transport);
     SocketRobotLink link(fd, id, transport, &start);
@@ -504,6 +507,16 @@ struct TeamResult {
   double wall_seconds = 0.0;
   std::string error;
 };
+
+// Median step time (s) of the steps after t = 0 in which no robot synthesized a policy.
+double steadyStepMedian(const TeamResult& team) {
+  std::map<Time, bool> synth;
+  for (const Wire& w : team.records) synth[w.t] = synth[w.t] || w.synthesized > 0;
+  std::vector<double> v;
+  for (const Wire& w : team.records)
+    if (w.t > 0 && !synth[w.t]) v.push_back(w.step_seconds);
+  return summarize(v).median;
+}
 
 // Forks the robots, serves the world over the socketpairs until every robot is done.
 TeamResult runTeam(const Models& m, const TeamSetup& setup) {
@@ -793,6 +806,41 @@ std::vector<int> parseRobots(const std::string& text) {
 
 }  // namespace
 
+// --auth compare (issue 13): the same team without and with authentication, alternately, in one
+// run; steady step-time medians of each kind (all rounds pooled) and their ratio.
+int compareAuth(const std::map<int, std::unique_ptr<Models>>& models, const std::vector<int>& sizes,
+                const std::string& url, int steps, std::uint64_t seed, int rounds) {
+  std::printf("\n## Authentication cost (--auth compare, %d rounds each)\n\n", rounds);
+  std::printf("| robots | median step, no key (ms) | median step, key (ms) | ratio | offline diffs |\n"
+              "|---|---|---|---|---|\n");
+  bool ok = true;
+  for (const int n : sizes) {
+    std::vector<double> off, on;
+    int diffs = 0;
+    for (int r = 0; r < 2 * rounds; ++r) {
+      TeamSetup setup;
+      setup.url = url;
+      setup.team = 300 + n;
+      setup.steps = steps;
+      setup.seed = seed;
+      setup.auth = r % 2 == 1;
+      const TeamResult team = runTeam(*models.at(n), setup);
+      if (!team.error.empty()) {
+        std::fprintf(stderr, "bench_team: %d robots: %s\n", n, team.error.c_str());
+        return 1;
+      }
+      diffs += compareWithOffline(*models.at(n), setup, team.records);
+      (setup.auth ? on : off).push_back(steadyStepMedian(team));
+    }
+    const double m_off = summarize(off).median, m_on = summarize(on).median;
+    std::printf("| %d | %.2f | %.2f | %.3f | %d |\n", n, 1e3 * m_off, 1e3 * m_on,
+                m_off > 0 ? m_on / m_off : 0.0, diffs);
+    std::fflush(stdout);
+    ok = ok && diffs == 0;
+  }
+  return ok ? 0 : 1;
+}
+
 int main(int argc, char** argv) {
   CLI::App app{
       "dtpp decentralized team benchmark: planning-step wall time of 2, 4, 8 robot processes "
@@ -818,6 +866,14 @@ int main(int argc, char** argv) {
   app.add_option("--url", url, "LCM URL of the team (udpm, ttl=0)");
   app.add_option("--ping-url", ping_url, "LCM URL of the round-trip pair (udpm, ttl=0)");
   app.add_flag("!--no-verify", verify, "skip the comparison with the offline ClosedLoop");
+  std::string auth = "off";
+  app.add_option("--auth", auth,
+                 "off | on: team key for every message; compare: per team size, teams without "
+                 "and with the key alternately (--auth-rounds each), step-time medians and ratio")
+      ->check(CLI::IsMember({"off", "on", "compare"}));
+  int auth_rounds = 2;
+  app.add_option("--auth-rounds", auth_rounds, "teams of each kind with --auth compare")
+      ->check(CLI::Range(1, 20));
   CLI11_PARSE(app, argc, argv);
 
   std::vector<int> team_sizes;
@@ -872,6 +928,7 @@ int main(int argc, char** argv) {
   std::printf("Team LCM URL %s, round trips on %s.\n", url.c_str(), ping_url.c_str());
 
   bool all_ok = true;
+  if (auth == "compare") return compareAuth(all_models, team_sizes, url, steps, seed, auth_rounds);
   for (const int n : team_sizes) {
     const Models* models = all_models[n].get();
     TeamSetup setup;
@@ -879,6 +936,7 @@ int main(int argc, char** argv) {
     setup.team = 100 + n;
     setup.steps = steps;
     setup.seed = seed;
+    setup.auth = auth == "on";
     PingSetup ping;
     ping.url = ping_url;
     ping.team = 200 + n;

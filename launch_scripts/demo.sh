@@ -95,8 +95,11 @@ run_graph() {
   [ -f "$repo/launch_scripts/$launch" ] || die "no launch file launch_scripts/$launch for this scenario"
   physics=false
   [ "$mode" = physics ] && physics=true
+  # A fresh team key per run (issue 13): the planners authenticate every LCM message with it.
+  "$repo/launch_scripts/make_team_key.sh" "$out/team.key"
   "$repo/launch_scripts/netns_run.sh" bash -c "source '$ws/devel/setup.bash' && roslaunch dtpp $launch \
       scenario:='$scenario' seed:=$seed steps:=$steps physics:=$physics sim_time:=$physics \
+      team_key_file:='$out/team.key' \
       record:='$out/planner' exit_when_done:=true" > "$out/roslaunch.log" 2>&1 || true
   ls "$out"/planner_*.jsonl > /dev/null 2>&1 || die "the node graph wrote no records (see $out/roslaunch.log)"
   echo "demo.sh: node graph done; per-robot records in $out/planner_<id>.jsonl" >&2

@@ -15,6 +15,8 @@ packages=(
   # messaging, physics, rendering
   liblcm-dev liblcm-bin libglib2.0-dev libode-dev libosmesa6-dev libfreetype-dev fonts-dejavu-core
   libpng-dev
+  # team message authentication (crypto_auth)
+  libsodium-dev
   # numerics, parsing
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libnlopt-cxx-dev
   ros-std-srvs libstd-srvs-dev python3-std-srvs

@@ -16,6 +16,10 @@
   <arg name="record" default=""/>
   <arg name="exit_when_done" default="false"/>
   <arg name="lcm_url" default="udpm://239.255.76.67:7667?ttl=0"/>
+  <!-- Issue 13: team key (64 hex chars; launch_scripts/make_team_key.sh), empty = $DTPP_TEAM_KEY_FILE or none -->
+  <arg name="team_key_file" default="$(optenv DTPP_TEAM_KEY_FILE)"/>
+  <arg name="member_timeout" default="5.0"/>  <!-- s: a silent (or only replayed) member is dropped -->
+  <arg name="step_timeout" default="30.0"/>   <!-- s: simulator completes a step without a silent robot -->
   <arg name="segway_config" default="$(find dtpp)/launch_scripts/config/segway.yaml"/>
   <arg name="turtlebot_config" default="$(find dtpp)/launch_scripts/config/turtlebot.yaml"/>
 
@@ -25,6 +29,7 @@
   <param name="/use_sim_time" value="$(eval physics and sim_time)"/>
 
   <node if="$(arg physics)" pkg="dtpp" type="simulator_node" name="simulator" output="screen">
+    <param name="step_timeout" value="$(arg step_timeout)"/>
     <param name="scenario" value="$(arg scenario)"/> <param name="seed" value="$(arg seed)"/>
     <param name="segway_config" value="$(arg segway_config)"/>
     <param name="turtlebot_config" value="$(arg turtlebot_config)"/>
@@ -32,16 +37,19 @@
     <param name="pause_while_planning" value="$(eval not task_generator)"/>
   </node>
   <node unless="$(arg physics)" pkg="dtpp" type="kinematic_simulator_node" name="simulator" output="screen">
+    <param name="step_timeout" value="$(arg step_timeout)"/>
     <param name="scenario" value="$(arg scenario)"/> <param name="seed" value="$(arg seed)"/>
   </node>
 
   <node pkg="dtpp" type="planner_node" name="planner_1" output="screen" required="$(arg exit_when_done)">
+    <param name="team_key_file" value="$(arg team_key_file)"/> <param name="member_timeout" value="$(arg member_timeout)"/>
     <param name="robot_id" value="1"/>
     <param name="record" value="$(arg record)_1.jsonl" unless="$(eval record == '')"/> <param name="scenario" value="$(arg scenario)"/>
     <param name="steps" value="$(arg steps)"/> <param name="seed" value="$(arg seed)"/>
     <param name="lcm_url" value="$(arg lcm_url)"/> <param name="external_tasks" value="$(arg task_generator)"/>
   </node>
   <node pkg="dtpp" type="planner_node" name="planner_2" output="screen" required="$(arg exit_when_done)">
+    <param name="team_key_file" value="$(arg team_key_file)"/> <param name="member_timeout" value="$(arg member_timeout)"/>
     <param name="robot_id" value="2"/>
     <param name="record" value="$(arg record)_2.jsonl" unless="$(eval record == '')"/> <param name="scenario" value="$(arg scenario)"/>
     <param name="steps" value="$(arg steps)"/> <param name="seed" value="$(arg seed)"/>

@@ -4,6 +4,8 @@
 # lcm_wrap_types, so LCM is found with pkg-config and lcm-gen is run by a custom command.
 
 pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
+# Team message authentication (crypto_auth, issue 13): Debian libsodium-dev.
+pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 find_program(DTPP_LCM_GEN lcm-gen REQUIRED)
 
 # One struct per file, the file named after the struct: lcm-gen writes dtpp_lcm/<struct>.hpp.
@@ -24,7 +26,7 @@ add_custom_command(
   VERBATIM)
 add_custom_target(dtpp_lcmtypes_gen DEPENDS ${DTPP_LCM_HEADERS})
 
-dtpp_library(NAME dtpp_comm DIR src/comm DEPS PkgConfig::LCM)
+dtpp_library(NAME dtpp_comm DIR src/comm DEPS PkgConfig::LCM PkgConfig::SODIUM)
 target_sources(dtpp_comm PRIVATE ${DTPP_LCM_HEADERS})
 add_dependencies(dtpp_comm dtpp_lcmtypes_gen)
 # SYSTEM: the generated code is not -Wpedantic clean (void* vs function pointer comparison).

@@ -116,7 +116,11 @@ void randomizeMessage(dtpp_lcm::maxsum_batch_t& m, const MessageLimits& lim, std
     e.task = uniformInt(rng, -3, 50);
     const int values = uniformInt(rng, 1, std::min(lim.max_domain, 5));
     for (int v = 0; v < values; ++v) e.values.push_back(uniformReal(rng, -50.0, 50.0));
-    m.entries.push_back(std::move(e));
+    // checkMessage refuses a repeated (kind, receiver, task); keep the message valid.
+    const bool repeated = std::any_of(m.entries.begin(), m.entries.end(), [&](const auto& o) {
+      return o.kind == e.kind && o.receiver == e.receiver && o.task == e.task;
+    });
+    if (!repeated) m.entries.push_back(std::move(e));
   }
   normalizeCounts(m);
 }

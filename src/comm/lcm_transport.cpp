@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <climits>
+#include <thread>
 #include <lcm/lcm-cpp.hpp>
 
 #include "dtpp/comm/multicast_route.hpp"
@@ -25,12 +26,15 @@ void onProbe(const lcm::ReceiveBuffer*, const std::string&, bool* received) {
   *received = true;
 }
 
+constexpr int kProbeTag = -1;
+
 }  // namespace
 
 LcmTransport::LcmTransport(TransportConfig config, LcmTransportOptions options)
     : TeamTransport(std::move(config)), options_(std::move(options)) {
   if (options_.url.empty()) options_.url = kDefaultLcmUrl;
   const LcmUrl url = parseLcmUrl(options_.url);  // InputError on a bad URL
+  url_ = url;
   if (options_.recv_buf_size < 0) {
     throw InputError("lcm options", "recv_buf_size", std::to_string(options_.recv_buf_size),
                      "must be >= 0 (bytes; 0 keeps the kernel default)");
@@ -44,10 +48,11 @@ LcmTransport::LcmTransport(TransportConfig config, LcmTransportOptions options)
     const MulticastRouteCheck route = checkMulticastRoute(url.group_host_order);
     if (!route.ok) throw TransportError("LcmTransport(" + options_.url + "): " + route.message);
   }
+  // LCM only sends udpm traffic: its recv_buf_size option would never be used.
   effective_url_ = options_.url;
-  if (udpm && url.recv_buf_size == 0 && options_.recv_buf_size > 0) {
-    effective_url_ += (effective_url_.find('?') == std::string::npos ? "?" : "&");
-    effective_url_ += "recv_buf_size=" + std::to_string(options_.recv_buf_size);
+  recv_buf_size_ = url.recv_buf_size > 0 ? url.recv_buf_size : options_.recv_buf_size;
+  if (options_.reassembly.max_message_bytes < this->config().max_message_bytes) {
+    options_.reassembly.max_message_bytes = this->config().max_message_bytes;
   }
   lcm_ = std::make_unique<lcm::LCM>(effective_url_);
   if (!lcm_->good()) {
@@ -63,6 +68,11 @@ LcmTransport::~LcmTransport() {
   lcm_.reset();
 }
 
+UdpmReceiver& LcmTransport::receiver() {
+  if (!receiver_) receiver_ = std::make_unique<UdpmReceiver>(url_, recv_buf_size_, options_.reassembly);
+  return *receiver_;
+}
+
 void LcmTransport::selfTest(const LcmUrl& url) {
   using Clock = std::chrono::steady_clock;
   // A channel nobody else uses: other robots' LCM threads discard the probe.
@@ -70,8 +80,11 @@ void LcmTransport::selfTest(const LcmUrl& url) {
                               std::to_string(config().self_id) + "_" +
                               std::to_string(static_cast<long>(::getpid()));
   bool received = false;
-  lcm::Subscription* sub = lcm_->subscribeFunction(channel, &onProbe, &received);
-  if (!sub) throw TransportError("LcmTransport: LCM subscribe failed during the self-test");
+  UdpmReceiver& rx = receiver();
+  rx.addChannel(channel, kProbeTag);
+  const UdpmReceiver::Sink sink = [&](int tag, const std::uint8_t*, std::size_t) {
+    if (tag == kProbeTag) received = true;
+  };
   const std::uint8_t probe[8] = {'d', 't', 'p', 'p', 'p', 'r', 'o', 'b'};
   const auto start = Clock::now();
   const auto deadline = start + std::chrono::milliseconds(options_.self_test_timeout_ms);
@@ -80,10 +93,11 @@ void LcmTransport::selfTest(const LcmUrl& url) {
     const auto now = Clock::now();
     if (now >= deadline) break;
     const auto left = std::chrono::ceil<std::chrono::milliseconds>(deadline - now).count();
-    failed = lcm_->handleTimeout(static_cast<int>(left < 100 ? left : 100)) < 0;
+    failed = !rx.receive(std::chrono::milliseconds(left < 100 ? left : 100), kMaxDrainPerPoll,
+                         sink);
   }
   self_test_time_ = std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - start);
-  lcm_->unsubscribe(sub);
+  rx.removeChannel(channel);
   if (!received) {
     throw TransportError(
         "LcmTransport(" + options_.url +
@@ -108,6 +122,10 @@ bool LcmTransport::backendPublish(TeamChannel, const std::string& channel, const
 
 void LcmTransport::backendSubscribe(TeamChannel c, const std::string& channel) {
   const int i = channelIndex(c);
+  if (url_.provider == LcmUrl::Provider::kUdpm) {
+    receiver().addChannel(channel, i);
+    return;
+  }
   lcm::Subscription* sub = lcm_->subscribeFunction(channel, &LcmTransport::onRaw, &contexts_[i]);
   if (!sub) throw TransportError("LcmTransport: LCM subscribe to " + channel + " failed");
   // LCM queues 30 messages per subscription by default and silently drops the rest.
@@ -116,6 +134,18 @@ void LcmTransport::backendSubscribe(TeamChannel c, const std::string& channel) {
 }
 
 bool LcmTransport::backendWait(std::chrono::milliseconds timeout) {
+  if (url_.provider == LcmUrl::Provider::kUdpm) {
+    if (!receiver_) {  // nothing subscribed (a publish-only transport): just wait
+      std::this_thread::sleep_for(timeout);
+      return true;
+    }
+    return receiver_->receive(timeout, kMaxDrainPerPoll,
+                              [this](int tag, const std::uint8_t* data, std::size_t size) {
+                                if (tag >= 0 && tag < kNumTeamChannels) {
+                                  enqueueReceived(static_cast<TeamChannel>(tag), data, size);
+                                }
+                              });
+  }
   const auto ms = timeout.count() > INT_MAX ? INT_MAX : static_cast<int>(timeout.count());
   int rc = lcm_->handleTimeout(ms);
   for (int n = 0; rc > 0 && n < kMaxDrainPerPoll; ++n) rc = lcm_->handleTimeout(0);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <tuple>
 #include <vector>
 
 namespace dtpp {
@@ -106,6 +107,15 @@ const char* checkMessage(const dtpp_lcm::maxsum_batch_t& m, const MessageLimits&
     if (e.task == kNoTask) return "maxsum.entry.task is NO_TASK";
     if (!countOk(e.num_values, e.values, lim.max_domain, 1)) return "maxsum.entry.num_values";
     if (!allFinite(e.values)) return "maxsum.entry.values not finite";
+  }
+  // One message per (kind, receiver, task) and iteration: a repeated one could only be a
+  // contradiction the receiving max-sum node would have to arbitrate (issue 13).
+  std::vector<std::tuple<std::int8_t, std::int32_t, std::int32_t>> keys;
+  keys.reserve(m.entries.size());
+  for (const auto& e : m.entries) keys.emplace_back(e.kind, e.receiver, e.task);
+  std::sort(keys.begin(), keys.end());
+  if (std::adjacent_find(keys.begin(), keys.end()) != keys.end()) {
+    return "maxsum.entries repeat (kind, receiver, task)";
   }
   return nullptr;
 }

@@ -33,6 +33,10 @@ void validateConfig(const TransportConfig& c) {
                 "must be at least 1");
   requireConfig(c.max_message_bytes >= 8, "max_message_bytes", std::to_string(c.max_message_bytes),
                 "must be at least 8");
+  requireConfig(c.auth.freshness.count() > 0, "auth.freshness",
+                std::to_string(c.auth.freshness.count()), "must be positive (ms)");
+  requireConfig(c.auth.replay_window >= 1 && c.auth.replay_window <= 64, "auth.replay_window",
+                std::to_string(c.auth.replay_window), "must be in [1, 64]");
   const MessageLimits& l = c.limits;
   requireConfig(l.grid_width >= 1 && l.grid_height >= 1, "limits.grid_width/grid_height",
                 std::to_string(l.grid_width) + "x" + std::to_string(l.grid_height),
@@ -42,6 +46,16 @@ void validateConfig(const TransportConfig& c) {
   requireConfig(l.min_agent_id <= l.max_agent_id, "limits.min_agent_id/max_agent_id",
                 std::to_string(l.min_agent_id) + ".." + std::to_string(l.max_agent_id),
                 "empty range");
+}
+
+// header_t.sender of an encoded team message: after the 8-byte type hash, protocol_version (4),
+// fingerprint (8) and team (4). Only for naming the claimed sender in a warning; -1 when short.
+std::int64_t claimedSender(const std::uint8_t* data, std::size_t size) {
+  if (size < 28) return -1;
+  const std::uint8_t* p = data + 24;
+  return static_cast<std::int32_t>(static_cast<std::uint32_t>(p[0]) << 24 |
+                                   static_cast<std::uint32_t>(p[1]) << 16 |
+                                   static_cast<std::uint32_t>(p[2]) << 8 | p[3]);
 }
 
 bool drawLoss(std::mt19937_64& rng, double rate) {
@@ -68,8 +82,11 @@ const char* publishStatusName(PublishStatus s) {
 }
 
 TeamTransport::TeamTransport(TransportConfig config)
-    : config_(std::move(config)), loss_rng_(config_.loss.seed) {
+    : config_(std::move(config)),
+      loss_rng_(config_.loss.seed),
+      replay_(config_.auth.freshness, config_.auth.replay_window, kMaxTrackedSenders) {
   validateConfig(config_);
+  if (config_.auth.key) authenticator_ = std::make_unique<MessageAuthenticator>(*config_.auth.key);
   send_loss_rng_.seed(config_.loss.seed ^ kSendStreamSalt);
   for (const TeamChannel c : kAllTeamChannels) {
     names_[channelIndex(c)] = teamChannelName(config_.team, c);
@@ -166,6 +183,19 @@ bool TeamTransport::processBuffer(TeamChannel c, const std::uint8_t* data, std::
     drop(c, DropReason::kInjected, "injected loss");
     return false;
   }
+  if (authenticator_) {
+    const auto v = authenticator_->verify(names_[channelIndex(c)], data, size);
+    if (v.verdict != MessageAuthenticator::Verdict::kOk) {
+      const bool none = v.verdict == MessageAuthenticator::Verdict::kNoTrailer;
+      const DropReason r = none ? DropReason::kUnauthenticated : DropReason::kBadMac;
+      const char* why = none ? "no authentication trailer" : "MAC does not verify";
+      drop(c, r, why);
+      warnDrop(c, r, why, claimedSender(data, size));
+      return false;
+    }
+    current_send_time_us_ = v.send_time_us;
+    size = v.message_size;
+  }
   return slot->process(*this, c, data, size);
 }
 
@@ -194,6 +224,17 @@ bool TeamTransport::acceptHeader(TeamChannel c, const dtpp_lcm::header_t& h) {
     drop(c, DropReason::kOutOfRange, "header.seq negative");
     return false;
   }
+  if (authenticator_) {
+    const auto v = replay_.check(c, h.sender, h.incarnation, h.seq, current_send_time_us_,
+                                 config_.auth.nowMicros());
+    if (v != ReplayFilter::Verdict::kAccept) {
+      const DropReason r =
+          v == ReplayFilter::Verdict::kStale ? DropReason::kStale : DropReason::kReplayed;
+      drop(c, r, ReplayFilter::verdictName(v));
+      warnDrop(c, r, ReplayFilter::verdictName(v), h.sender);
+      return false;
+    }
+  }
   return true;
 }
 
@@ -218,8 +259,41 @@ void TeamTransport::drop(TeamChannel c, DropReason r, const char* detail) {
     case DropReason::kQueueOverflow:
       ++cnt.dropped_queue_overflow;
       break;
+    case DropReason::kUnauthenticated:
+      ++cnt.dropped_unauthenticated;
+      break;
+    case DropReason::kBadMac:
+      ++cnt.dropped_bad_mac;
+      break;
+    case DropReason::kReplayed:
+      ++cnt.dropped_replayed;
+      break;
+    case DropReason::kStale:
+      ++cnt.dropped_stale;
+      break;
   }
   if (drop_observer_) drop_observer_(c, r, detail);
+}
+
+void TeamTransport::warnDrop(TeamChannel c, DropReason r, const char* detail,
+                             std::int64_t claimed_sender) {
+  if (!config_.warn) return;
+  WarnState& w = warn_state_[static_cast<std::size_t>(r) % warn_state_.size()];
+  const auto now = std::chrono::steady_clock::now();
+  if (w.any && now - w.last < config_.warn_interval) {
+    ++w.suppressed;
+    return;
+  }
+  std::string text = "team transport (robot " + std::to_string(config_.self_id) + "): dropped " +
+                     std::string(dropReasonName(r)) + " message on " + names_[channelIndex(c)] +
+                     " claiming sender " +
+                     (claimed_sender < 0 ? std::string("?") : std::to_string(claimed_sender)) +
+                     ": " + detail;
+  if (w.suppressed > 0) {
+    text += " (" + std::to_string(w.suppressed) + " more since the last such warning)";
+  }
+  w = WarnState{now, 0, true};
+  config_.warn(text);
 }
 
 void TeamTransport::noteDelivered(TeamChannel c, const dtpp_lcm::header_t& h) {
@@ -259,6 +333,12 @@ PublishStatus TeamTransport::sendStamped(TeamChannel c) {
   const int i = channelIndex(c);
   if (scratch_.size() > config_.max_message_bytes) {
     return rejectPublish(c, PublishStatus::kTooLarge, "encoded size exceeds max_message_bytes");
+  }
+  if (authenticator_) {
+    if (scratch_.size() + kAuthTrailerBytes > config_.max_message_bytes) {
+      return rejectPublish(c, PublishStatus::kTooLarge, "encoded size exceeds max_message_bytes");
+    }
+    authenticator_->sign(names_[i], config_.auth.nowMicros(), &scratch_);
   }
   ++next_seq_[i];
   ChannelCounters& cnt = stats_.channels[i];

@@ -16,6 +16,14 @@ const char* dropReasonName(DropReason r) {
       return "injected loss";
     case DropReason::kQueueOverflow:
       return "queue overflow";
+    case DropReason::kUnauthenticated:
+      return "unauthenticated";
+    case DropReason::kBadMac:
+      return "bad MAC";
+    case DropReason::kReplayed:
+      return "replayed";
+    case DropReason::kStale:
+      return "stale";
   }
   return "unknown";
 }
@@ -35,6 +43,10 @@ ChannelCounters& ChannelCounters::operator+=(const ChannelCounters& o) {
   dropped_bad_fingerprint += o.dropped_bad_fingerprint;
   dropped_out_of_range += o.dropped_out_of_range;
   dropped_injected += o.dropped_injected;
+  dropped_unauthenticated += o.dropped_unauthenticated;
+  dropped_bad_mac += o.dropped_bad_mac;
+  dropped_replayed += o.dropped_replayed;
+  dropped_stale += o.dropped_stale;
   dropped_queue_overflow += o.dropped_queue_overflow;
   sequence_gaps += o.sequence_gaps;
   return *this;

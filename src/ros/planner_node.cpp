@@ -214,6 +214,13 @@ struct PlannerNode::Impl {
     cfg.limits.num_observations = 1 << scenario.world.numUncertain();
     cfg.loss.receive_drop_rate = p.getInRange("drop_rate", 0.0, 0.0, 1.0);
     cfg.loss.seed = static_cast<std::uint64_t>(robot_id) * 7919 + options.seed;
+    // Team key (issue 13): ~team_key_file, else $DTPP_TEAM_KEY_FILE; none: unauthenticated.
+    const std::string key_file = teamKeyFilePath(p.get<std::string>("team_key_file", ""));
+    if (!key_file.empty()) cfg.auth.key = loadTeamKeyFile(key_file);
+    if (key_file.empty())
+      ROS_WARN("planner %d: NO TEAM KEY (~team_key_file, $DTPP_TEAM_KEY_FILE): anyone on the "
+               "network can forge and replay team messages", robot_id);
+    cfg.warn = [](const std::string& w) { ROS_WARN_STREAM(w); };
     lcm.url = p.get<std::string>("lcm_url", lcm.url);
     transport = std::make_unique<LcmTransport>(cfg, lcm);
     link = std::make_unique<RosRobotLink>(nh, robot_id, scenario.cell_size);

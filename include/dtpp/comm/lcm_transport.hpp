@@ -1,8 +1,10 @@
 #pragma once
-// TeamTransport over LCM (issue 6): raw subscriptions (never the generated typed handlers, which
-// can throw through LCM's C code on hostile bytes), queue capacity raised from LCM's default of
-// 30, handleTimeout-based polling, and an up-front route check plus a loopback self-test so that
-// a broken multicast setup fails fast with a TransportError instead of hanging.
+// TeamTransport over LCM (issue 6): sends through LCM; receives udpm:// traffic with dtpp's own
+// UdpmReceiver (issue 13: LCM 1.3.1's fragment reassembly can be crashed by two datagrams, so
+// LCM's receive thread is never started for udpm), and memq:// through raw LCM subscriptions
+// (never the generated typed handlers, which can throw through LCM's C code on hostile bytes)
+// with the queue capacity raised from LCM's default of 30. An up-front route check plus a
+// loopback self-test make a broken multicast setup fail fast with a TransportError.
 
 #include <array>
 #include <chrono>
@@ -13,6 +15,7 @@
 
 #include "dtpp/comm/lcm_url.hpp"
 #include "dtpp/comm/team_transport.hpp"
+#include "dtpp/comm/udpm_receiver.hpp"
 
 namespace lcm {
 class LCM;
@@ -27,14 +30,17 @@ struct LcmTransportOptions {
   std::string url = kDefaultLcmUrl;
   /// udpm only: verify /proc/net/route has a usable route for the group before starting LCM.
   bool check_route = true;
-  /// udpm only: kernel receive buffer (SO_RCVBUF) requested through LCM's recv_buf_size URL
-  /// option when the URL does not set one; 0 keeps the kernel default. With the usual default
+  /// udpm only: kernel receive buffer (SO_RCVBUF) of the receive socket when the URL's
+  /// recv_buf_size option does not set one; 0 keeps the kernel default. With the usual default
   /// (net.core.rmem_default = 212992 bytes) a burst of 500 small datagrams on loopback lost
   /// ~45% before LCM saw them. The kernel caps the request at net.core.rmem_max.
   int recv_buf_size = 2 << 20;
   /// udpm only: publish a probe on a private channel and require it back within this time;
   /// 0 disables the self-test.
   int self_test_timeout_ms = 2000;
+  /// udpm only: bounds of fragment reassembly (max_message_bytes is raised to at least
+  /// TransportConfig::max_message_bytes' value only if smaller).
+  ReassemblyLimits reassembly;
 };
 
 class LcmTransport final : public TeamTransport {
@@ -49,6 +55,11 @@ class LcmTransport final : public TeamTransport {
   const std::string& effectiveUrl() const { return effective_url_; }
   /// Round-trip time the self-test measured (0 when it did not run).
   std::chrono::microseconds selfTestTime() const { return self_test_time_; }
+  /// udpm only: counters of the receive socket and fragment reassembly (nullptr before the first
+  /// subscription or for memq://).
+  const UdpmReceiverStats* receiverStats() const {
+    return receiver_ ? &receiver_->stats() : nullptr;
+  }
 
  protected:
   bool backendPublish(TeamChannel c, const std::string& channel, const std::uint8_t* data,
@@ -64,9 +75,13 @@ class LcmTransport final : public TeamTransport {
   static void onRaw(const lcm::ReceiveBuffer* rbuf, const std::string& channel,
                     CallbackContext* context);
   void selfTest(const LcmUrl& url);
+  UdpmReceiver& receiver();
 
   LcmTransportOptions options_;
   std::string effective_url_;
+  LcmUrl url_;
+  int recv_buf_size_ = 0;
+  std::unique_ptr<UdpmReceiver> receiver_;  // udpm only, opened on first use
   std::unique_ptr<lcm::LCM> lcm_;
   std::array<CallbackContext, kNumTeamChannels> contexts_{};
   std::array<lcm::Subscription*, kNumTeamChannels> subscriptions_{};

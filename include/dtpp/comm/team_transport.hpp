@@ -6,9 +6,11 @@
 // checks the planner nodes run over LCM.
 //
 // Receive pipeline, per buffer (first failing step decides the counter, see TransportStats):
-//   injected loss -> size and LCM type hash -> decode (exact length) -> header.team ->
-//   protocol version and fingerprint -> own message? -> sender id, checkMessage(), user checks
-//   -> sequence-gap accounting -> handlers.
+//   injected loss -> [team key: trailer present, MAC verifies] -> size and LCM type hash ->
+//   decode (exact length) -> header.team -> protocol version and fingerprint -> own message? ->
+//   sender id, seq >= 0 -> [team key: ReplayFilter (freshness, incarnation, sequence window)]
+//   -> checkMessage(), user checks -> sequence-gap accounting -> handlers.
+// With a team key every published message carries the MessageAuthenticator trailer.
 //
 // Threading: one thread owns a transport; handlers run inside poll() on that thread, after the
 // backend call has returned (never inside LCM's C callback), so they may publish, subscribe and
@@ -30,6 +32,7 @@
 
 #include "dtpp/comm/message_checks.hpp"
 #include "dtpp/comm/message_codec.hpp"
+#include "dtpp/comm/replay_filter.hpp"
 #include "dtpp/comm/team_channel.hpp"
 #include "dtpp/comm/transport_config.hpp"
 #include "dtpp/comm/transport_stats.hpp"
@@ -103,6 +106,8 @@ class TeamTransport {
   const TransportConfig& config() const { return config_; }
   /// "DTPP_<team>_<KIND>".
   const std::string& channelName(TeamChannel c) const { return names_[channelIndex(c)]; }
+  /// True when a team key is configured (messages signed and checked).
+  bool authenticated() const { return authenticator_ != nullptr; }
   /// Reason of the last kRejected / kTooLarge / kBackendError publish ("" if none).
   const char* lastPublishError() const { return last_publish_error_; }
 
@@ -148,6 +153,8 @@ class TeamTransport {
   /// Team, version/fingerprint, own-message and sender checks; counts and returns false on drop.
   bool acceptHeader(TeamChannel c, const dtpp_lcm::header_t& h);
   void drop(TeamChannel c, DropReason r, const char* detail);
+  /// Rate-limited config_.warn for authentication drops; claimed_sender -1 when unknown.
+  void warnDrop(TeamChannel c, DropReason r, const char* detail, std::int64_t claimed_sender);
   void noteDelivered(TeamChannel c, const dtpp_lcm::header_t& h);
   void stampHeader(TeamChannel c, dtpp_lcm::header_t& h) const;
   PublishStatus rejectPublish(TeamChannel c, PublishStatus s, const char* why);
@@ -169,6 +176,15 @@ class TeamTransport {
   DropObserver drop_observer_;
   const char* last_publish_error_ = "";
   bool polling_ = false;
+  std::unique_ptr<MessageAuthenticator> authenticator_;  // null without a team key
+  ReplayFilter replay_;
+  std::int64_t current_send_time_us_ = 0;  // trailer time of the buffer being processed
+  struct WarnState {
+    std::chrono::steady_clock::time_point last{};
+    std::uint64_t suppressed = 0;
+    bool any = false;
+  };
+  std::array<WarnState, 16> warn_state_{};
 };
 
 // ---------------------------------------------------------------------------------------------

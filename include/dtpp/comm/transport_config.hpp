@@ -2,10 +2,14 @@
 // Configuration shared by every TeamTransport implementation: identity, the fields every header
 // carries, receive checks, queue sizes and injectable message loss (issue 6, item 5).
 
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
+#include <string>
 
 #include "dtpp/comm/message_limits.hpp"
+#include "dtpp/comm/team_auth.hpp"
 #include "dtpp/comm/team_channel.hpp"
 #include "dtpp/core/types.hpp"
 
@@ -37,6 +41,13 @@ struct TransportConfig {
   int queue_capacity = 1024;
   /// Larger buffers are dropped as malformed before decoding; larger messages are not published.
   std::size_t max_message_bytes = 1u << 20;
+  /// Team key, freshness and replay window (issue 13); no key: unauthenticated as before.
+  TeamAuthConfig auth;
+  /// Receives rate-limited warnings about dropped unauthenticated, forged, replayed or stale
+  /// messages (at most one per drop reason per warn_interval, naming the claimed sender). The
+  /// library prints nothing itself; a node passes its logger.
+  std::function<void(const std::string&)> warn;
+  std::chrono::milliseconds warn_interval{5000};
 };
 
 }  // namespace dtpp

@@ -18,6 +18,11 @@ enum class DropReason : std::uint8_t {
   kOutOfRange,      ///< decoded fine but a value violates MessageLimits (or a user check)
   kInjected,        ///< discarded by LossInjection::receive_drop_rate
   kQueueOverflow,   ///< backend queue full (only MemoryTransport can see this; LCM drops silently)
+  // With a team key (TeamAuthConfig, issue 13):
+  kUnauthenticated,  ///< no authentication trailer
+  kBadMac,           ///< trailer present but the MAC does not verify (wrong key or altered)
+  kReplayed,         ///< authentic but seen before: duplicate or old sequence, old incarnation
+  kStale,            ///< authentic but its send time is outside the freshness bound
 };
 const char* dropReasonName(DropReason r);
 
@@ -38,6 +43,10 @@ struct ChannelCounters {
   std::uint64_t dropped_bad_fingerprint = 0;
   std::uint64_t dropped_out_of_range = 0;
   std::uint64_t dropped_injected = 0;
+  std::uint64_t dropped_unauthenticated = 0;  ///< team key set, message carries no trailer
+  std::uint64_t dropped_bad_mac = 0;          ///< team key set, MAC does not verify
+  std::uint64_t dropped_replayed = 0;         ///< duplicate / old sequence / old incarnation
+  std::uint64_t dropped_stale = 0;            ///< send time outside the freshness bound
   std::uint64_t dropped_queue_overflow = 0;  ///< not part of raw_received (never got that far)
   /// Gaps in per-(sender, channel) sequence numbers of delivered messages: an estimate of
   /// messages lost anywhere (network, LCM queue, injection on either side).
@@ -46,7 +55,8 @@ struct ChannelCounters {
   /// Sum of the dropped_* counters that are part of raw_received (all but queue overflow).
   std::uint64_t dropped() const {
     return dropped_malformed + dropped_foreign_team + dropped_bad_fingerprint +
-           dropped_out_of_range + dropped_injected;
+           dropped_out_of_range + dropped_injected + dropped_unauthenticated + dropped_bad_mac +
+           dropped_replayed + dropped_stale;
   }
   ChannelCounters& operator+=(const ChannelCounters& o);
 };

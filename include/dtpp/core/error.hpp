@@ -32,4 +32,13 @@ class ModelError : public std::logic_error {
   using std::logic_error::logic_error;
 };
 
+/// Thrown when data that came from another process (a peer's max-sum message, a resolution or
+/// state it reported) contradicts the protocol, e.g. an r message from a task the receiver does
+/// not hold or two robots reported in one cell. Never a reason for an honest process to exit:
+/// the caller drops the message (or excludes the sender) and goes on (issue 13).
+class ProtocolViolation : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace dtpp

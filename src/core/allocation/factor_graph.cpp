@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "dtpp/core/error.hpp"
+
 namespace dtpp {
 
 double tieBreakPreference(int agent_rank, int num_agents, int task_rank, int num_tasks,
@@ -82,8 +84,8 @@ double FactorGraph::value(const Choice& choice) const {
         masks[m.task] |= 1u << m.bit;
         found = true;
       }
-    if (!found)
-      throw std::invalid_argument("FactorGraph::value: agent " +
+    if (!found)  // the choice may come from peers' decisions (issue 13)
+      throw ProtocolViolation("FactorGraph::value: agent " +
                                   std::to_string(problem_.agents[a]) +
                                   " is not a candidate of the chosen task");
   }

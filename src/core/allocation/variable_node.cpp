@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "dtpp/core/error.hpp"
+
 namespace dtpp {
 
 VariableNode::VariableNode(AgentId agent, std::vector<VariableOption> options, double damping)
@@ -39,10 +41,9 @@ void VariableNode::receive(const RMessage& message) {
     throw std::invalid_argument("VariableNode " + std::to_string(agent_) +
                                 ": r message addressed to agent " + std::to_string(message.agent));
   const int j = optionIndex(message.task);
-  if (j < 0)
-    throw std::invalid_argument("VariableNode " + std::to_string(agent_) +
-                                ": r message from task " + std::to_string(message.task) +
-                                " which is not in M^i");
+  if (j < 0)  // r messages come from peers (issue 13)
+    throw ProtocolViolation("VariableNode " + std::to_string(agent_) + ": r message from task " +
+                            std::to_string(message.task) + " which is not in M^i");
   rho_[j] = message.delta();
 }
 

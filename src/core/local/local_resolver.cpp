@@ -57,9 +57,10 @@ void validate(const Momdp& m, const std::vector<LocalRobot>& robots, const Belie
     }
     for (size_t j = 0; j < i; ++j) {
       if (robots[j].id == r.id) fail("duplicate robot id " + std::to_string(r.id));
-      if (robots[j].state == r.state)
-        fail("robots " + std::to_string(robots[j].id) + " and " + std::to_string(r.id) +
-             " share state " + std::to_string(r.state));
+      if (robots[j].state == r.state)  // states are reported by peers (issue 13)
+        throw ProtocolViolation("LocalResolver::resolve: robots " + std::to_string(robots[j].id) +
+                                " and " + std::to_string(r.id) + " share state " +
+                                std::to_string(r.state));
     }
   }
 }

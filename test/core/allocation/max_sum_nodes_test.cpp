@@ -12,6 +12,7 @@
 #include "dtpp/core/allocation/factor_graph.hpp"
 #include "dtpp/core/allocation/max_sum_solver.hpp"
 #include "dtpp/core/allocation/random_problem.hpp"
+#include "dtpp/core/error.hpp"
 
 namespace dtpp {
 namespace {
@@ -122,7 +123,7 @@ TEST(VariableNode, TiesGoToNoneThenLowerTask) {
 TEST(Nodes, RejectMisaddressedMessages) {
   VariableNode v(1, {{2, 0.0}});
   EXPECT_THROW(v.receive(RMessage{2, 9, 0, 0}), std::invalid_argument);
-  EXPECT_THROW(v.receive(RMessage{3, 1, 0, 0}), std::invalid_argument);
+  EXPECT_THROW(v.receive(RMessage{3, 1, 0, 0}), ProtocolViolation);  // peer data: issue 13
   EXPECT_THROW(VariableNode(1, {{2, 0.0}, {2, 0.0}}), std::invalid_argument);
   EXPECT_THROW(VariableNode(1, {}, 1.0), std::invalid_argument);
   FactorNode f(2, FactorTable({1}, {0.0, 1.0}));

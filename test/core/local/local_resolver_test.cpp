@@ -358,7 +358,7 @@ TEST(LocalResolver, RejectsBadInput) {
   EXPECT_THROW(solver.resolve({{1, 0, nullptr, 0, 0}, {1, 2, nullptr, 0, 0}}, b),
                std::invalid_argument);  // duplicate id
   EXPECT_THROW(solver.resolve({{1, 0, nullptr, 0, 0}, {2, 0, nullptr, 0, 0}}, b),
-               std::invalid_argument);  // same state
+               ProtocolViolation);  // same state: reported by peers (issue 13)
   EXPECT_THROW(solver.resolve({{1, 9, nullptr, 0, 0}}, b), std::invalid_argument);
   EXPECT_THROW(solver.resolve({{1, 0, pol, 7, 0}}, b), std::invalid_argument);
   EXPECT_THROW(solver.resolve({{1, 0, pol, 2, std::nan("")}}, b), std::invalid_argument);

@@ -1,0 +1,53 @@
+<launch>
+  <!-- Issue 13 attack suite, shared by test/attacks/attack_*.test: three planner_nodes with a
+       team key (auth:=false: without), the kinematic simulator, attack_node in ~mode on the
+       team's multicast group, and fault_checker: the team must finish and decide exactly what
+       dtpp_run decides (~exact), with no planner crashing or exiting. -->
+  <arg name="mode"/>
+  <arg name="auth" default="true"/>
+  <arg name="scenario" default="$(find dtpp)/test/data/runtime/three_robots.yaml"/>
+  <arg name="steps" default="15"/>
+  <arg name="seed" default="9"/>
+  <arg name="lcm_url"/>
+  <arg name="count" default="0"/>
+  <arg name="rate" default="20000"/>
+  <arg name="duration" default="0"/>
+  <arg name="time_limit" default="300"/>
+  <arg name="checker_timeout" default="270"/>
+  <arg name="key" default="/tmp/$(anon dtpp_attack_key).key"/>
+  <arg name="key_cmd" value="$(find dtpp)/test/attacks/team_key.sh $(arg key)"/>
+  <node pkg="dtpp" type="kinematic_simulator_node" name="simulator">
+    <param name="scenario" value="$(arg scenario)"/> <param name="seed" value="$(arg seed)"/>
+    <param name="step_timeout" value="60"/>
+  </node>
+  <node pkg="dtpp" type="attack_node" name="attack" output="screen">
+    <param name="scenario" value="$(arg scenario)"/> <param name="seed" value="$(arg seed)"/>
+    <param name="lcm_url" value="$(arg lcm_url)"/> <param name="mode" value="$(arg mode)"/>
+    <param name="count" value="$(arg count)"/> <param name="rate" value="$(arg rate)"/>
+    <param name="duration" value="$(arg duration)"/>
+  </node>
+  <arg name="late" default="bash -c 'sleep 2; exec &quot;$0&quot; &quot;$@&quot;'"/>
+  <node pkg="dtpp" type="planner_node" name="planner_1" launch-prefix="$(arg late)">
+    <param name="robot_id" value="1"/> <param name="scenario" value="$(arg scenario)"/>
+    <param name="steps" value="$(arg steps)"/> <param name="seed" value="$(arg seed)"/>
+    <param name="lcm_url" value="$(arg lcm_url)"/> <param name="member_timeout" value="5"/>
+    <param if="$(arg auth)" name="team_key_file" command="$(arg key_cmd)"/>
+  </node>
+  <node pkg="dtpp" type="planner_node" name="planner_2" launch-prefix="$(arg late)">
+    <param name="robot_id" value="2"/> <param name="scenario" value="$(arg scenario)"/>
+    <param name="steps" value="$(arg steps)"/> <param name="seed" value="$(arg seed)"/>
+    <param name="lcm_url" value="$(arg lcm_url)"/> <param name="member_timeout" value="5"/>
+    <param if="$(arg auth)" name="team_key_file" command="$(arg key_cmd)"/>
+  </node>
+  <node pkg="dtpp" type="planner_node" name="planner_3" launch-prefix="$(arg late)">
+    <param name="robot_id" value="3"/> <param name="scenario" value="$(arg scenario)"/>
+    <param name="steps" value="$(arg steps)"/> <param name="seed" value="$(arg seed)"/>
+    <param name="lcm_url" value="$(arg lcm_url)"/> <param name="member_timeout" value="5"/>
+    <param if="$(arg auth)" name="team_key_file" command="$(arg key_cmd)"/>
+  </node>
+  <test test-name="$(arg mode)" pkg="dtpp" type="fault_checker" time-limit="$(arg time_limit)">
+    <param name="scenario" value="$(arg scenario)"/> <param name="seed" value="$(arg seed)"/>
+    <param name="steps" value="$(arg steps)"/> <param name="exact" value="true"/>
+    <param name="timeout" value="$(arg checker_timeout)"/>
+  </test>
+</launch>
