@@ -33,7 +33,7 @@ std::optional<FragmentReassembler::Message> FragmentReassembler::addChecked(
   }
   const Key key{sender, d.seqno};
   auto it = partial_.find(key);
-  if (it != partial_.end() && (it->second.data.size() != size ||
+  if (it != partial_.end() && (it->second.size != size ||
                                it->second.have.size() != d.fragments_in_msg)) {
     erase(it);  // a new message reusing the sequence number: the old one is lost
     ++stats_.invalid;
@@ -55,6 +55,7 @@ std::optional<FragmentReassembler::Message> FragmentReassembler::addChecked(
     Partial p;
     p.channel = std::string(d.channel);
     p.data.assign(static_cast<std::size_t>(size), 0);
+    p.size = static_cast<std::size_t>(size);
     p.have.assign(d.fragments_in_msg, false);
     p.remaining = d.fragments_in_msg;
     it = partial_.emplace(key, std::move(p)).first;
@@ -91,7 +92,7 @@ void FragmentReassembler::expire(Clock::time_point now) {
 
 void FragmentReassembler::erase(std::map<Key, Partial>::iterator it) {
   const std::uint64_t sender = it->first.first;
-  const std::size_t bytes = it->second.data.size();
+  const std::size_t bytes = it->second.size;
   total_bytes_ -= bytes;
   auto u = use_.find(sender);
   if (u != use_.end()) {

@@ -1,5 +1,6 @@
 #include "dtpp/comm/lcm_transport.hpp"
 
+#include <pthread.h>
 #include <unistd.h>
 
 #include <climits>
@@ -22,11 +23,9 @@ const char* netnsHint() {
          "224.0.0.0/4 dev lo` (launch_scripts/netns_run.sh does this).";
 }
 
-void onProbe(const lcm::ReceiveBuffer*, const std::string&, bool* received) {
-  *received = true;
-}
-
 constexpr int kProbeTag = -1;
+// Bytes the receive thread queues for poll() at most (besides queue_capacity per channel).
+constexpr std::size_t kMaxQueuedBytes = 64u << 20;
 
 }  // namespace
 
@@ -60,17 +59,68 @@ LcmTransport::LcmTransport(TransportConfig config, LcmTransportOptions options)
                          "): LCM failed to start (see its message on stderr)." + netnsHint());
   }
   for (const TeamChannel c : kAllTeamChannels) contexts_[channelIndex(c)] = {this, c};
-  if (udpm && options_.self_test_timeout_ms > 0) selfTest(url);
+  if (udpm && options_.self_test_timeout_ms > 0) {
+    try {
+      selfTest(url);
+    } catch (...) {  // no destructor runs for a throwing constructor: stop the thread here
+      rx_stop_ = true;
+      if (rx_thread_.joinable()) rx_thread_.join();
+      throw;
+    }
+  }
 }
 
-// LCM first: its subscriptions point into contexts_.
+// The receive thread first (it uses receiver_), then LCM: its subscriptions point into
+// contexts_.
 LcmTransport::~LcmTransport() {
+  rx_stop_ = true;
+  if (rx_thread_.joinable()) rx_thread_.join();
   lcm_.reset();
 }
 
 UdpmReceiver& LcmTransport::receiver() {
-  if (!receiver_) receiver_ = std::make_unique<UdpmReceiver>(url_, recv_buf_size_, options_.reassembly);
+  if (!receiver_) {
+    receiver_ = std::make_unique<UdpmReceiver>(url_, recv_buf_size_, options_.reassembly);
+    rx_thread_ = std::thread([this] { receiveLoop(); });
+    pthread_setname_np(rx_thread_.native_handle(), "dtpp_udpm_rx");
+  }
   return *receiver_;
+}
+
+void LcmTransport::receiveLoop() {
+  const UdpmReceiver::Sink sink = [this](int tag, const std::uint8_t* data, std::size_t size) {
+    onReceived(tag, data, size);
+  };
+  while (!rx_stop_) {
+    if (!receiver_->receive(std::chrono::milliseconds(50), 4096, sink)) {
+      std::lock_guard<std::mutex> lock(rx_mutex_);
+      rx_failed_ = true;
+      rx_cv_.notify_all();
+      return;
+    }
+  }
+}
+
+void LcmTransport::onReceived(int tag, const std::uint8_t* data, std::size_t size) {
+  std::lock_guard<std::mutex> lock(rx_mutex_);
+  if (tag == kProbeTag) {
+    probe_seen_ = true;
+  } else if (tag >= 0 && tag < kNumTeamChannels) {
+    if (rx_count_[tag] >= config().queue_capacity || rx_bytes_ + size > kMaxQueuedBytes) {
+      ++rx_overflow_[tag];
+      return;
+    }
+    try {
+      rx_queue_.push_back(Received{static_cast<TeamChannel>(tag),
+                                   std::vector<std::uint8_t>(data, data + size)});
+    } catch (...) {  // out of memory: lost like an overflow
+      ++rx_overflow_[tag];
+      return;
+    }
+    ++rx_count_[tag];
+    rx_bytes_ += size;
+  }
+  rx_cv_.notify_all();
 }
 
 void LcmTransport::selfTest(const LcmUrl& url) {
@@ -79,22 +129,16 @@ void LcmTransport::selfTest(const LcmUrl& url) {
   const std::string channel = "DTPP_" + std::to_string(config().team) + "_SELFTEST_" +
                               std::to_string(config().self_id) + "_" +
                               std::to_string(static_cast<long>(::getpid()));
-  bool received = false;
   UdpmReceiver& rx = receiver();
   rx.addChannel(channel, kProbeTag);
-  const UdpmReceiver::Sink sink = [&](int tag, const std::uint8_t*, std::size_t) {
-    if (tag == kProbeTag) received = true;
-  };
   const std::uint8_t probe[8] = {'d', 't', 'p', 'p', 'p', 'r', 'o', 'b'};
   const auto start = Clock::now();
   const auto deadline = start + std::chrono::milliseconds(options_.self_test_timeout_ms);
-  bool failed = lcm_->publish(channel, probe, sizeof(probe)) != 0;
-  while (!failed && !received) {
-    const auto now = Clock::now();
-    if (now >= deadline) break;
-    const auto left = std::chrono::ceil<std::chrono::milliseconds>(deadline - now).count();
-    failed = !rx.receive(std::chrono::milliseconds(left < 100 ? left : 100), kMaxDrainPerPoll,
-                         sink);
+  bool received = false;
+  if (lcm_->publish(channel, probe, sizeof(probe)) == 0) {
+    std::unique_lock<std::mutex> lock(rx_mutex_);
+    received = rx_cv_.wait_until(lock, deadline, [this] { return probe_seen_ || rx_failed_; }) &&
+               probe_seen_;
   }
   self_test_time_ = std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - start);
   rx.removeChannel(channel);
@@ -139,12 +183,23 @@ bool LcmTransport::backendWait(std::chrono::milliseconds timeout) {
       std::this_thread::sleep_for(timeout);
       return true;
     }
-    return receiver_->receive(timeout, kMaxDrainPerPoll,
-                              [this](int tag, const std::uint8_t* data, std::size_t size) {
-                                if (tag >= 0 && tag < kNumTeamChannels) {
-                                  enqueueReceived(static_cast<TeamChannel>(tag), data, size);
-                                }
-                              });
+    std::deque<Received> batch;
+    std::array<std::uint64_t, kNumTeamChannels> overflow{};
+    bool failed = false;
+    {
+      std::unique_lock<std::mutex> lock(rx_mutex_);
+      rx_cv_.wait_for(lock, timeout, [this] { return !rx_queue_.empty() || rx_failed_; });
+      batch.swap(rx_queue_);
+      overflow.swap(rx_overflow_);
+      rx_count_.fill(0);
+      rx_bytes_ = 0;
+      failed = rx_failed_;
+    }
+    for (Received& r : batch) enqueueReceived(r.channel, std::move(r.bytes));
+    for (const TeamChannel c : kAllTeamChannels) {
+      if (overflow[channelIndex(c)] > 0) countQueueOverflow(c, overflow[channelIndex(c)]);
+    }
+    return !failed;
   }
   const auto ms = timeout.count() > INT_MAX ? INT_MAX : static_cast<int>(timeout.count());
   int rc = lcm_->handleTimeout(ms);

@@ -58,9 +58,21 @@ UdpmReceiver::~UdpmReceiver() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-const UdpmReceiverStats& UdpmReceiver::stats() const {
-  stats_.fragments = reassembler_.stats();
-  return stats_;
+void UdpmReceiver::addChannel(const std::string& channel, int tag) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  wanted_[channel] = tag;
+}
+
+void UdpmReceiver::removeChannel(const std::string& channel) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  wanted_.erase(channel);
+}
+
+UdpmReceiverStats UdpmReceiver::stats() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  UdpmReceiverStats s = stats_;
+  s.fragments = reassembler_.stats();
+  return s;
 }
 
 bool UdpmReceiver::receive(std::chrono::milliseconds timeout, int max_datagrams,
@@ -71,6 +83,7 @@ bool UdpmReceiver::receive(std::chrono::milliseconds timeout, int max_datagrams,
   if (ready < 0) return errno == EINTR;
   const auto now = FragmentReassembler::Clock::now();
   if (now - last_expiry_ > std::chrono::milliseconds(100)) {
+    std::lock_guard<std::mutex> lock(mutex_);
     reassembler_.expire(now);
     last_expiry_ = now;
   }
@@ -95,6 +108,7 @@ bool UdpmReceiver::receive(std::chrono::milliseconds timeout, int max_datagrams,
 void UdpmReceiver::handleDatagram(std::uint64_t sender, const std::uint8_t* data,
                                   std::size_t size, FragmentReassembler::Clock::time_point now,
                                   const Sink& sink) {
+  std::lock_guard<std::mutex> lock(mutex_);
   ++stats_.datagrams;
   const UdpmDatagram d = parseUdpmDatagram(data, size);
   if (d.kind == UdpmDatagram::Kind::kInvalid) {

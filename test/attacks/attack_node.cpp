@@ -116,7 +116,6 @@ struct Attack {
   // Last sniffed message bytes per channel (without trailer) and the trailer seen.
   std::array<Bytes, dtpp::kNumTeamChannels> last;
   std::array<Bytes, dtpp::kNumTeamChannels> last_trailer;
-  std::vector<Bytes> recording;  // raw datagrams as sniffed (short ones)
 
   Attack(const dtpp::TransportConfig& c, const dtpp::LcmUrl& u) : cfg(c), url(u), out(u) {
     for (TeamChannel ch : dtpp::kAllTeamChannels)

@@ -93,9 +93,9 @@ struct ChildReport {
     });
     t.subscribe<dtpp_lcm::maxsum_batch_t>([&](const dtpp_lcm::maxsum_batch_t& m) {
       ++report.batches;
-      dtpp_lcm::maxsum_batch_t echo = m;
-      for (auto& e : echo.entries) e.receiver = m.header.sender;
-      t.publish(echo);
+      // Entries unchanged: retargeting them all to the sender could repeat a (kind, receiver,
+      // task), which checkMessage refuses (issue 13).
+      t.publish(m);
     });
     t.subscribe<dtpp_lcm::barrier_t>(
         [&](const dtpp_lcm::barrier_t& m) { stop = stop || m.step == kStopStep; });
@@ -176,7 +176,7 @@ TEST(LcmUdp, TwoProcessesExchangeOverMulticast) {
   o.url = url(port);
   LcmTransport t(config(1), o);
   EXPECT_GT(t.selfTestTime().count(), 0);
-  EXPECT_EQ(t.effectiveUrl(), url(port) + "&recv_buf_size=2097152");
+  EXPECT_EQ(t.effectiveUrl(), url(port));  // LCM only sends (issue 13): no recv_buf_size
 
   std::vector<int> acked;
   std::uint64_t all_acks = 0;
@@ -297,7 +297,7 @@ TEST(LcmUdp, QueueCapacityDecidesWhatSurvivesABurst) {
       t.publishRaw(TeamChannel::kHeartbeat, b.data(), b.size());
     };
     for (int i = 0; i < 500; ++i) send(i);
-    ::usleep(300000);  // LCM's receive thread queues (or drops) everything meanwhile
+    ::usleep(300000);  // the receive thread queues (or drops) everything meanwhile
     while (t.poll(milliseconds(50)).status == PollStatus::kMessages) {
     }
     const int burst = got;
@@ -308,8 +308,11 @@ TEST(LcmUdp, QueueCapacityDecidesWhatSurvivesABurst) {
       EXPECT_EQ(burst, 500);
       EXPECT_EQ(s.sequence_gaps, 0u);
     } else {
-      EXPECT_EQ(burst, 31);  // LCM 1.3.1 keeps capacity + 1 queued messages
-      EXPECT_EQ(s.sequence_gaps, 500u - 31u);
+      // dtpp's receive thread (issue 13) keeps `capacity` messages per channel between polls,
+      // as LCM's queue did (LCM 1.3.1 kept capacity + 1), and counts the rest.
+      EXPECT_EQ(burst, 30);
+      EXPECT_EQ(s.sequence_gaps, 500u - 30u);
+      EXPECT_EQ(s.dropped_queue_overflow, 500u - 30u);
     }
     EXPECT_EQ(s.dropped(), 0u);
   }

@@ -121,6 +121,7 @@ TEST(MessageChecks, MaxSumBatch) {
   e.task = -5;  // task ids are any int but NO_TASK
   e.values = {1.0, -2.0, 0.0};
   b.entries = {e, e};
+  b.entries[1].task = -4;
   normalizeCounts(b);
   using M = dtpp_lcm::maxsum_batch_t;
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -136,7 +137,8 @@ TEST(MessageChecks, MaxSumBatch) {
           {"num_values", [](M& m) { m.entries[0].values.resize(4), normalizeCounts(m); }},
           {"num_values", [](M& m) { m.entries[0].num_values = 2; }},
           {"finite", [nan](M& m) { m.entries[1].values[2] = nan; }},
-          {"finite", [inf](M& m) { m.entries[1].values[0] = -inf; }}});
+          {"finite", [inf](M& m) { m.entries[1].values[0] = -inf; }},
+          {"repeat", [](M& m) { m.entries[1].task = m.entries[0].task; }}});
 }
 
 TEST(MessageChecks, Resolution) {

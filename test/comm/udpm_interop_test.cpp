@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <fstream>
 #include <lcm/lcm-cpp.hpp>
 
 #include "dtpp/comm/lcm_transport.hpp"
@@ -43,25 +44,35 @@ std::vector<std::uint8_t> pattern(std::size_t n) {
   return v;
 }
 
-int threadCount() {
+// Threads of this process other than dtpp's own udpm receive threads ("dtpp_udpm_rx").
+int foreignThreadCount() {
   int n = 0;
   if (DIR* d = opendir("/proc/self/task")) {
-    while (dirent* e = readdir(d)) n += e->d_name[0] != '.';
+    while (dirent* e = readdir(d)) {
+      if (e->d_name[0] == '.') continue;
+      std::ifstream comm(std::string("/proc/self/task/") + e->d_name + "/comm");
+      std::string name;
+      std::getline(comm, name);
+      n += name != "dtpp_udpm_rx";
+    }
     closedir(d);
   }
   return n;
 }
 
+// One socket for all datagrams: LCM and UdpmReceiver key fragments by source address and port.
 void sendRaw(int port, const std::vector<std::uint8_t>& d) {
-  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
-  const unsigned char ttl = 0;
-  ::setsockopt(fd, IPPROTO_IP, IP_MULTICAST_TTL, &ttl, sizeof(ttl));
+  static const int fd = [] {
+    const int s = ::socket(AF_INET, SOCK_DGRAM, 0);
+    const unsigned char ttl = 0;
+    ::setsockopt(s, IPPROTO_IP, IP_MULTICAST_TTL, &ttl, sizeof(ttl));
+    return s;
+  }();
   sockaddr_in a{};
   a.sin_family = AF_INET;
   a.sin_addr.s_addr = htonl(parseLcmUrl(url(port)).group_host_order);
   a.sin_port = htons(static_cast<std::uint16_t>(port));
-  ::sendto(fd, d.data(), d.size(), 0, reinterpret_cast<sockaddr*>(&a), sizeof(a));
-  ::close(fd);
+  ASSERT_GE(::sendto(fd, d.data(), d.size(), 0, reinterpret_cast<sockaddr*>(&a), sizeof(a)), 0);
 }
 
 TEST(UdpmInterop, ReceivesLcmShortAndFragmentedMessages) {
@@ -135,11 +146,11 @@ TEST(UdpmInterop, LcmTransportSurvivesTheLcmCrashPair) {
   const int port = 7773;
   LcmTransportOptions o;
   o.url = url(port);
-  const int before = threadCount();
+  const int before = foreignThreadCount();
   LcmTransport a(cfg(1), o), b(cfg(2), o);
   int got = 0;
   b.subscribe<dtpp_lcm::heartbeat_t>([&](const dtpp_lcm::heartbeat_t& h) { got += h.step; });
-  EXPECT_EQ(threadCount(), before) << "LCM started a receive thread";
+  EXPECT_EQ(foreignThreadCount(), before) << "LCM started a receive thread";
   const std::vector<std::uint8_t> junk(64, 0x41);
   const std::string channel = b.channelName(TeamChannel::kHeartbeat);
   for (int i = 0; i < 50; ++i) {
@@ -152,7 +163,7 @@ TEST(UdpmInterop, LcmTransportSurvivesTheLcmCrashPair) {
   ASSERT_EQ(a.publish(h), PublishStatus::kSent);
   b.spinUntil([&] { return got > 0; }, milliseconds(3000));
   EXPECT_EQ(got, 7);
-  ASSERT_NE(b.receiverStats(), nullptr);
+  ASSERT_TRUE(b.receiverStats());
   EXPECT_EQ(b.receiverStats()->fragments.invalid, 50u);
   EXPECT_EQ(b.stats()[TeamChannel::kHeartbeat].received, 1u);
 }

@@ -70,6 +70,7 @@ class FragmentReassembler {
     std::string channel;
     std::vector<std::uint8_t> data;
     std::vector<bool> have;
+    std::size_t size = 0;  // bytes accounted for (data may have been moved out)
     std::uint32_t remaining = 0;
     Clock::time_point last;
   };

@@ -7,11 +7,18 @@
 // loopback self-test make a broken multicast setup fail fast with a TransportError.
 
 #include <array>
+#include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstddef>
 #include <cstdint>
+#include <deque>
 #include <memory>
+#include <mutex>
+#include <optional>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "dtpp/comm/lcm_url.hpp"
 #include "dtpp/comm/team_transport.hpp"
@@ -57,8 +64,9 @@ class LcmTransport final : public TeamTransport {
   std::chrono::microseconds selfTestTime() const { return self_test_time_; }
   /// udpm only: counters of the receive socket and fragment reassembly (nullptr before the first
   /// subscription or for memq://).
-  const UdpmReceiverStats* receiverStats() const {
-    return receiver_ ? &receiver_->stats() : nullptr;
+  std::optional<UdpmReceiverStats> receiverStats() const {
+    if (!receiver_) return std::nullopt;
+    return receiver_->stats();
   }
 
  protected:
@@ -75,13 +83,32 @@ class LcmTransport final : public TeamTransport {
   static void onRaw(const lcm::ReceiveBuffer* rbuf, const std::string& channel,
                     CallbackContext* context);
   void selfTest(const LcmUrl& url);
+  /// Opens the udpm socket and starts the receive thread on first use.
   UdpmReceiver& receiver();
+  void receiveLoop();
+  void onReceived(int tag, const std::uint8_t* data, std::size_t size);
 
   LcmTransportOptions options_;
   std::string effective_url_;
   LcmUrl url_;
   int recv_buf_size_ = 0;
   std::unique_ptr<UdpmReceiver> receiver_;  // udpm only, opened on first use
+  // The receive thread drains the socket continuously (as LCM's did), so bursts wait here, not
+  // in the kernel buffer; at most queue_capacity messages per channel and kMaxQueuedBytes.
+  struct Received {
+    TeamChannel channel;
+    std::vector<std::uint8_t> bytes;
+  };
+  std::thread rx_thread_;
+  std::atomic<bool> rx_stop_{false};
+  std::mutex rx_mutex_;
+  std::condition_variable rx_cv_;
+  std::deque<Received> rx_queue_;                    // guarded by rx_mutex_
+  std::array<int, kNumTeamChannels> rx_count_{};     // queued per channel
+  std::array<std::uint64_t, kNumTeamChannels> rx_overflow_{};
+  std::size_t rx_bytes_ = 0;
+  bool rx_failed_ = false;
+  bool probe_seen_ = false;
   std::unique_ptr<lcm::LCM> lcm_;
   std::array<CallbackContext, kNumTeamChannels> contexts_{};
   std::array<lcm::Subscription*, kNumTeamChannels> subscriptions_{};

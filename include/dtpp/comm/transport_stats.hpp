@@ -17,7 +17,7 @@ enum class DropReason : std::uint8_t {
   kBadFingerprint,  ///< LCM type hash, protocol version or configuration fingerprint differs
   kOutOfRange,      ///< decoded fine but a value violates MessageLimits (or a user check)
   kInjected,        ///< discarded by LossInjection::receive_drop_rate
-  kQueueOverflow,   ///< backend queue full (only MemoryTransport can see this; LCM drops silently)
+  kQueueOverflow,   ///< queue_capacity reached (MemoryTransport, udpm LcmTransport)
   // With a team key (TeamAuthConfig, issue 13):
   kUnauthenticated,  ///< no authentication trailer
   kBadMac,           ///< trailer present but the MAC does not verify (wrong key or altered)

@@ -1,15 +1,17 @@
 #pragma once
 // dtpp's own receiver for LCM udpm:// traffic (issue 13): one UDP socket bound to the URL's group
 // and port (SO_REUSEADDR, as LCM, so every planner on a host and lcm-spy can listen), joined to
-// the group, read without a thread from poll(). Short datagrams of wanted channels are handed
-// over as they are; fragments go through FragmentReassembler. LCM's own receive path (and its
-// fragment bug) is never started: LcmTransport only publishes through LCM.
+// the group. Short datagrams of wanted channels are handed over as they are; fragments go through
+// FragmentReassembler. LCM's own receive path (and its fragment bug) is never started:
+// LcmTransport only publishes through LCM and runs receive() in its own thread.
+// Thread safety: receive() in one thread; addChannel, removeChannel and stats from any thread.
 
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -39,8 +41,8 @@ class UdpmReceiver {
   UdpmReceiver& operator=(const UdpmReceiver&) = delete;
 
   /// Messages of `channel` are delivered with `tag`; removeChannel stops that.
-  void addChannel(const std::string& channel, int tag) { wanted_[channel] = tag; }
-  void removeChannel(const std::string& channel) { wanted_.erase(channel); }
+  void addChannel(const std::string& channel, int tag);
+  void removeChannel(const std::string& channel);
 
   /// Waits at most `timeout` for the first datagram, then reads what is queued without waiting,
   /// at most `max_datagrams` in all, and calls `sink` for every complete wanted message. Returns
@@ -51,16 +53,17 @@ class UdpmReceiver {
   void handleDatagram(std::uint64_t sender, const std::uint8_t* data, std::size_t size,
                       FragmentReassembler::Clock::time_point now, const Sink& sink);
 
-  const UdpmReceiverStats& stats() const;
+  UdpmReceiverStats stats() const;
   /// The kernel receive buffer actually granted (bytes).
   int kernelBufferSize() const { return kernel_rbuf_; }
 
  private:
+  mutable std::mutex mutex_;  // wanted_, reassembler_, stats_
   int fd_ = -1;
   int kernel_rbuf_ = 0;
   std::map<std::string, int, std::less<>> wanted_;
   FragmentReassembler reassembler_;
-  mutable UdpmReceiverStats stats_;
+  UdpmReceiverStats stats_;
   std::vector<std::uint8_t> buf_;
   FragmentReassembler::Clock::time_point last_expiry_{};
 };
