@@ -19,7 +19,7 @@
   <!-- Issue 13: team key (64 hex chars; launch_scripts/make_team_key.sh), empty = $DTPP_TEAM_KEY_FILE or none -->
   <arg name="team_key_file" default="$(optenv DTPP_TEAM_KEY_FILE)"/>
   <arg name="member_timeout" default="5.0"/>  <!-- s: a silent (or only replayed) member is dropped -->
-  <arg name="step_timeout" default="30.0"/>   <!-- s: simulator completes a step without a silent robot -->
+  <arg name="step_timeout" default="10.0"/>   <!-- s (> member_timeout): simulator completes a step without a silent robot -->
   <arg name="segway_config" default="$(find dtpp)/launch_scripts/config/segway.yaml"/>
   <arg name="turtlebot_config" default="$(find dtpp)/launch_scripts/config/turtlebot.yaml"/>
 

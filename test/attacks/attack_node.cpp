@@ -28,6 +28,7 @@
 
 #include "dtpp/comm/fuzz.hpp"
 #include "dtpp/comm/lcm_url.hpp"
+#include "dtpp/comm/message_checks.hpp"
 #include "dtpp/comm/message_codec.hpp"
 #include "dtpp/comm/team_auth.hpp"
 #include "dtpp/comm/udpm_receiver.hpp"

@@ -12,13 +12,16 @@
   <arg name="count" default="0"/>
   <arg name="rate" default="20000"/>
   <arg name="duration" default="0"/>
+  <arg name="step_timeout" default="60"/>  <!-- simulator; > member_timeout (5 s) -->
+  <arg name="die" default="-1"/>      <!-- planner 3's die_at_step (-1: lives) -->
+  <arg name="exact" default="true"/>  <!-- false with die: the checker expects robot 3 dropped -->
   <arg name="time_limit" default="300"/>
   <arg name="checker_timeout" default="270"/>
   <arg name="key" default="/tmp/$(anon dtpp_attack_key).key"/>
   <arg name="key_cmd" value="$(find dtpp)/test/attacks/team_key.sh $(arg key)"/>
   <node pkg="dtpp" type="kinematic_simulator_node" name="simulator">
     <param name="scenario" value="$(arg scenario)"/> <param name="seed" value="$(arg seed)"/>
-    <param name="step_timeout" value="60"/>
+    <param name="step_timeout" value="$(arg step_timeout)"/>
   </node>
   <node pkg="dtpp" type="attack_node" name="attack" output="screen">
     <param name="scenario" value="$(arg scenario)"/> <param name="seed" value="$(arg seed)"/>
@@ -41,13 +44,15 @@
   </node>
   <node pkg="dtpp" type="planner_node" name="planner_3" launch-prefix="$(arg late)">
     <param name="robot_id" value="3"/> <param name="scenario" value="$(arg scenario)"/>
+    <param name="die_at_step" value="$(arg die)"/>
     <param name="steps" value="$(arg steps)"/> <param name="seed" value="$(arg seed)"/>
     <param name="lcm_url" value="$(arg lcm_url)"/> <param name="member_timeout" value="5"/>
     <param if="$(arg auth)" name="team_key_file" command="$(arg key_cmd)"/>
   </node>
   <test test-name="$(arg mode)" pkg="dtpp" type="fault_checker" time-limit="$(arg time_limit)">
     <param name="scenario" value="$(arg scenario)"/> <param name="seed" value="$(arg seed)"/>
-    <param name="steps" value="$(arg steps)"/> <param name="exact" value="true"/>
+    <param name="steps" value="$(arg steps)"/> <param name="exact" value="$(arg exact)"/>
+    <param name="dead" value="3" unless="$(eval arg('die') &lt; 0)"/>
     <param name="timeout" value="$(arg checker_timeout)"/>
   </test>
 </launch>
