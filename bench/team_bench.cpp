@@ -811,8 +811,9 @@ std::vector<int> parseRobots(const std::string& text) {
 int compareAuth(const std::map<int, std::unique_ptr<Models>>& models, const std::vector<int>& sizes,
                 const std::string& url, int steps, std::uint64_t seed, int rounds) {
   std::printf("\n## Authentication cost (--auth compare, %d rounds each)\n\n", rounds);
-  std::printf("| robots | median step, no key (ms) | median step, key (ms) | ratio | offline diffs |\n"
-              "|---|---|---|---|---|\n");
+  std::printf(
+      "| robots | median step, no key (ms) | median step, key (ms) | ratio | offline diffs |\n"
+      "|---|---|---|---|---|\n");
   bool ok = true;
   for (const int n : sizes) {
     std::vector<double> off, on;

@@ -33,8 +33,8 @@ std::optional<FragmentReassembler::Message> FragmentReassembler::addChecked(
   }
   const Key key{sender, d.seqno};
   auto it = partial_.find(key);
-  if (it != partial_.end() && (it->second.size != size ||
-                               it->second.have.size() != d.fragments_in_msg)) {
+  if (it != partial_.end() &&
+      (it->second.size != size || it->second.have.size() != d.fragments_in_msg)) {
     erase(it);  // a new message reusing the sequence number: the old one is lost
     ++stats_.invalid;
     it = partial_.end();

@@ -4,8 +4,8 @@
 #include <unistd.h>
 
 #include <climits>
-#include <thread>
 #include <lcm/lcm-cpp.hpp>
+#include <thread>
 
 #include "dtpp/comm/multicast_route.hpp"
 #include "dtpp/comm/transport_error.hpp"
@@ -111,8 +111,8 @@ void LcmTransport::onReceived(int tag, const std::uint8_t* data, std::size_t siz
       return;
     }
     try {
-      rx_queue_.push_back(Received{static_cast<TeamChannel>(tag),
-                                   std::vector<std::uint8_t>(data, data + size)});
+      rx_queue_.push_back(
+          Received{static_cast<TeamChannel>(tag), std::vector<std::uint8_t>(data, data + size)});
     } catch (...) {  // out of memory: lost like an overflow
       ++rx_overflow_[tag];
       return;

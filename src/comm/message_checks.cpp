@@ -96,7 +96,8 @@ const char* checkMessage(const dtpp_lcm::maxsum_batch_t& m, const MessageLimits&
   if (!stepOk(m.step, lim)) return "maxsum.step out of range";
   if (m.iteration < 0 || m.iteration > lim.max_iterations) return "maxsum.iteration out of range";
   if (m.changed != 0 && m.changed != 1) return "maxsum.changed not 0/1";
-  if (m.phase < dtpp_lcm::maxsum_batch_t::PHASE_Q || m.phase > dtpp_lcm::maxsum_batch_t::PHASE_DECISION)
+  if (m.phase < dtpp_lcm::maxsum_batch_t::PHASE_Q ||
+      m.phase > dtpp_lcm::maxsum_batch_t::PHASE_DECISION)
     return "maxsum.phase unknown";
   if (!countOk(m.num_entries, m.entries, lim.max_entries)) return "maxsum.num_entries";
   for (const auto& e : m.entries) {

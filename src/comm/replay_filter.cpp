@@ -22,8 +22,7 @@ const char* ReplayFilter::verdictName(Verdict v) {
   return "unknown";
 }
 
-ReplayFilter::ReplayFilter(std::chrono::milliseconds freshness, int window,
-                           std::size_t max_senders)
+ReplayFilter::ReplayFilter(std::chrono::milliseconds freshness, int window, std::size_t max_senders)
     : freshness_us_(std::chrono::duration_cast<std::chrono::microseconds>(freshness).count()),
       window_(std::clamp(window, 1, 64)),
       max_senders_(max_senders) {}
@@ -32,11 +31,12 @@ ReplayFilter::Verdict ReplayFilter::check(TeamChannel c, AgentId sender, std::in
                                           std::int64_t seq, std::int64_t send_time_us,
                                           std::int64_t now_us) {
   // |now - sent| <= freshness without overflow for any int64 inputs.
-  const bool late = now_us >= send_time_us
-                        ? static_cast<std::uint64_t>(now_us) - static_cast<std::uint64_t>(send_time_us) >
-                              static_cast<std::uint64_t>(freshness_us_)
-                        : static_cast<std::uint64_t>(send_time_us) - static_cast<std::uint64_t>(now_us) >
-                              static_cast<std::uint64_t>(freshness_us_);
+  const bool late =
+      now_us >= send_time_us
+          ? static_cast<std::uint64_t>(now_us) - static_cast<std::uint64_t>(send_time_us) >
+                static_cast<std::uint64_t>(freshness_us_)
+          : static_cast<std::uint64_t>(send_time_us) - static_cast<std::uint64_t>(now_us) >
+                static_cast<std::uint64_t>(freshness_us_);
   if (late || seq < 0) return Verdict::kStale;
   auto it = senders_.find(sender);
   if (it == senders_.end()) {

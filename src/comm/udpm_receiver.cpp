@@ -75,8 +75,7 @@ UdpmReceiverStats UdpmReceiver::stats() const {
   return s;
 }
 
-bool UdpmReceiver::receive(std::chrono::milliseconds timeout, int max_datagrams,
-                           const Sink& sink) {
+bool UdpmReceiver::receive(std::chrono::milliseconds timeout, int max_datagrams, const Sink& sink) {
   pollfd p{fd_, POLLIN, 0};
   const auto ms = timeout.count() > INT_MAX ? INT_MAX : static_cast<int>(timeout.count());
   const int ready = ::poll(&p, 1, ms < 0 ? 0 : ms);
@@ -92,8 +91,8 @@ bool UdpmReceiver::receive(std::chrono::milliseconds timeout, int max_datagrams,
     sockaddr_in from{};
     socklen_t from_len = sizeof(from);
     // One byte more than any UDP payload: a full buffer would mean truncation.
-    const ssize_t got = ::recvfrom(fd_, buf_.data(), buf_.size(), 0,
-                                   reinterpret_cast<sockaddr*>(&from), &from_len);
+    const ssize_t got =
+        ::recvfrom(fd_, buf_.data(), buf_.size(), 0, reinterpret_cast<sockaddr*>(&from), &from_len);
     if (got < 0) {
       if (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR) return true;
       return false;
@@ -105,9 +104,8 @@ bool UdpmReceiver::receive(std::chrono::milliseconds timeout, int max_datagrams,
   return true;
 }
 
-void UdpmReceiver::handleDatagram(std::uint64_t sender, const std::uint8_t* data,
-                                  std::size_t size, FragmentReassembler::Clock::time_point now,
-                                  const Sink& sink) {
+void UdpmReceiver::handleDatagram(std::uint64_t sender, const std::uint8_t* data, std::size_t size,
+                                  FragmentReassembler::Clock::time_point now, const Sink& sink) {
   std::lock_guard<std::mutex> lock(mutex_);
   ++stats_.datagrams;
   const UdpmDatagram d = parseUdpmDatagram(data, size);

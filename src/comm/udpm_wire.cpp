@@ -71,7 +71,8 @@ UdpmDatagram parseUdpmDatagram(const std::uint8_t* data, std::size_t size) {
   return d;
 }
 
-std::vector<std::vector<std::uint8_t>> udpmDatagrams(std::uint32_t seqno, const std::string& channel,
+std::vector<std::vector<std::uint8_t>> udpmDatagrams(std::uint32_t seqno,
+                                                     const std::string& channel,
                                                      const std::uint8_t* payload,
                                                      std::size_t size) {
   std::vector<std::vector<std::uint8_t>> out;
@@ -90,14 +91,13 @@ std::vector<std::vector<std::uint8_t>> udpmDatagrams(std::uint32_t seqno, const 
   const std::size_t n = (total + kUdpmFragmentPayloadMax - 1) / kUdpmFragmentPayloadMax;
   std::size_t offset = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t room = i == 0 ? kUdpmFragmentPayloadMax - channel.size() - 1
-                                    : kUdpmFragmentPayloadMax;
+    const std::size_t room =
+        i == 0 ? kUdpmFragmentPayloadMax - channel.size() - 1 : kUdpmFragmentPayloadMax;
     const std::size_t len = std::min(room, size - offset);
     out.push_back(udpmFragmentDatagram(seqno, static_cast<std::uint32_t>(size),
                                        static_cast<std::uint32_t>(offset),
-                                       static_cast<std::uint16_t>(i),
-                                       static_cast<std::uint16_t>(n), channel, payload + offset,
-                                       len));
+                                       static_cast<std::uint16_t>(i), static_cast<std::uint16_t>(n),
+                                       channel, payload + offset, len));
     offset += len;
   }
   return out;

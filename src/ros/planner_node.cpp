@@ -218,8 +218,10 @@ struct PlannerNode::Impl {
     const std::string key_file = teamKeyFilePath(p.get<std::string>("team_key_file", ""));
     if (!key_file.empty()) cfg.auth.key = loadTeamKeyFile(key_file);
     if (key_file.empty())
-      ROS_WARN("planner %d: NO TEAM KEY (~team_key_file, $DTPP_TEAM_KEY_FILE): anyone on the "
-               "network can forge and replay team messages", robot_id);
+      ROS_WARN(
+          "planner %d: NO TEAM KEY (~team_key_file, $DTPP_TEAM_KEY_FILE): anyone on the "
+          "network can forge and replay team messages",
+          robot_id);
     cfg.warn = [](const std::string& w) { ROS_WARN_STREAM(w); };
     lcm.url = p.get<std::string>("lcm_url", lcm.url);
     transport = std::make_unique<LcmTransport>(cfg, lcm);

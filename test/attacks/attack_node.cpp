@@ -58,12 +58,15 @@ class RawSender {
   ~RawSender() { ::close(fd_); }
   void send(const Bytes& d) {
     // Remember what we sent, so that the sniffer does not take it for team traffic.
-    if (mine_.size() > 500000) mine_.clear();
-    mine_.insert(key(d));
+    if (track) {
+      if (mine_.size() > 500000) mine_.clear();
+      mine_.insert(key(d));
+    }
     if (::sendto(fd_, d.data(), d.size(), 0, reinterpret_cast<const sockaddr*>(&dest_),
                  sizeof(dest_)) >= 0)
       ++sent_;
   }
+  bool track = true;  // remember sent datagrams (forge, replay: the sniffer skips them)
   std::uint64_t sent() const { return sent_; }
   bool mine(const Bytes& d) const { return mine_.count(key(d)) > 0; }
 
@@ -89,8 +92,12 @@ Bytes stripTrailer(const std::uint8_t* p, std::size_t n) {
 }
 
 // Content changes that would steer the team if accepted.
-void tamper(dtpp_lcm::barrier_t& m) { m.step += 1; }
-void tamper(dtpp_lcm::heartbeat_t& m) { m.step = 1 << 30; }
+void tamper(dtpp_lcm::barrier_t& m) {
+  m.step += 1;
+}
+void tamper(dtpp_lcm::heartbeat_t& m) {
+  m.step = 1 << 30;
+}
 void tamper(dtpp_lcm::maxsum_batch_t& m) {
   for (auto& e : m.entries)
     for (auto& v : e.values) v = -v + 3.0;
@@ -103,9 +110,15 @@ void tamper(dtpp_lcm::task_announce_t& m) {
   for (auto& t : m.tasks)
     for (auto& r : t.reward) r = 900.0;
 }
-void tamper(dtpp_lcm::join_request_t& m) { m.last_step = -1; }
-void tamper(dtpp_lcm::state_transfer_t& m) { m.step += 1; }
-void tamper(dtpp_lcm::ack_t& m) { m.kind = dtpp_lcm::ack_t::KIND_RESEND; }
+void tamper(dtpp_lcm::join_request_t& m) {
+  m.last_step = -1;
+}
+void tamper(dtpp_lcm::state_transfer_t& m) {
+  m.step += 1;
+}
+void tamper(dtpp_lcm::ack_t& m) {
+  m.kind = dtpp_lcm::ack_t::KIND_RESEND;
+}
 
 struct Attack {
   dtpp::TransportConfig cfg;
@@ -138,11 +151,31 @@ struct Attack {
     }
   }
 
+  // fragment_fuzz sends from a pool made up front (generation costs more than sending), each
+  // datagram with a fresh random sequence number and one more random byte.
+  std::vector<Bytes> fuzz_pool;
+  void fuzzFromPool() {
+    if (fuzz_pool.empty()) {
+      for (int i = 0; i < 8192; ++i) {
+        fuzzFragment();
+        fuzz_pool.push_back(last_fuzz);
+      }
+    }
+    Bytes d = fuzz_pool[rng() % fuzz_pool.size()];
+    const std::uint32_t seq = udpm_seq + static_cast<std::uint32_t>(rng() % 4);
+    for (int k = 0; k < 4 && d.size() >= 8; ++k)
+      d[4 + k] = static_cast<std::uint8_t>(seq >> (24 - 8 * k));
+    if (d.size() > 20) d[rng() % 20] = static_cast<std::uint8_t>(rng());
+    if (rng() % 64 == 0) ++udpm_seq;
+    out.send(d);
+  }
+  Bytes last_fuzz;
+
   void fuzzFragment() {
     const auto& name = names[rng() % names.size()];
     const Bytes base = dtpp::randomBytes(rng, 300);
-    const std::uint32_t sizes[] = {1, 100, 65536, 1u << 20, 0xFFFFFFFFu,
-                                   static_cast<std::uint32_t>(rng())};
+    const std::uint32_t sizes[] = {1,        100,         65536,
+                                   1u << 20, 0xFFFFFFFFu, static_cast<std::uint32_t>(rng())};
     const std::uint32_t size = sizes[rng() % 6];
     const std::uint32_t offs[] = {0, size, size - 1, 0xFFFFFFF0u,
                                   static_cast<std::uint32_t>(rng())};
@@ -152,16 +185,17 @@ struct Attack {
                                          offs[rng() % 5], no, n, name, base.data(), base.size());
     if (rng() % 2) d = dtpp::mutateBytes(d, rng);
     if (rng() % 64 == 0) ++udpm_seq;
-    out.send(d);
+    last_fuzz = d;
+    if (!fuzz_pool.empty()) out.send(d);
   }
 
   template <class Msg>
   void forgeOne(TeamChannel c) {
     Msg m{};
     const Bytes& seen = last[dtpp::channelIndex(c)];
-    bool have = !seen.empty() && dtpp::decodeMessage(seen.data(), seen.size(),
-                                                     cfg.max_message_bytes, &m) ==
-                                     dtpp::DecodeStatus::kOk;
+    bool have =
+        !seen.empty() && dtpp::decodeMessage(seen.data(), seen.size(), cfg.max_message_bytes, &m) ==
+                             dtpp::DecodeStatus::kOk;
     if (!have) {  // nothing sniffed on this channel yet: a random valid one from a member
       dtpp::randomizeMessage(m, cfg.limits, rng);
       m.header = dtpp::makeHeader(cfg, cfg.limits.agents[rng() % cfg.limits.agents.size()], 0);
@@ -234,6 +268,7 @@ int main(int argc, char** argv) {
       p.fail("mode", mode, "must be crash_pair, fragment_fuzz, forge, replay or flood");
 
     Attack attack(cfg, url);
+    attack.out.track = mode == "forge" || mode == "replay";
     dtpp::UdpmReceiver sniff(url, 4 << 20);
     for (TeamChannel c : dtpp::kAllTeamChannels)
       sniff.addChannel(attack.names[dtpp::channelIndex(c)], dtpp::channelIndex(c));
@@ -271,7 +306,7 @@ int main(int argc, char** argv) {
         const long due = std::min<long>(count, static_cast<long>((now - start).toSec() * rate) + 1);
         for (; sent_units < due; ++sent_units) {
           if (mode == "fragment_fuzz") {
-            attack.fuzzFragment();
+            attack.fuzzFromPool();
           } else {
             const auto c = dtpp::kAllTeamChannels[attack.rng() % dtpp::kNumTeamChannels];
             dtpp::visitChannelType(c, [&](auto msg) { attack.forgeOne<decltype(msg)>(c); });

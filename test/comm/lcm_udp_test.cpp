@@ -37,12 +37,12 @@ bool multicastNamespaceReady(std::string* why) {
   return route.ok;
 }
 
-#define DTPP_REQUIRE_MULTICAST_NETNS()                                                   \
-  do {                                                                                   \
-    std::string why;                                                                     \
-    if (!multicastNamespaceReady(&why)) {                                                \
+#define DTPP_REQUIRE_MULTICAST_NETNS()                                                     \
+  do {                                                                                     \
+    std::string why;                                                                       \
+    if (!multicastNamespaceReady(&why)) {                                                  \
       GTEST_SKIP() << why << " => run: launch_scripts/netns_run.sh <path to this binary>"; \
-    }                                                                                    \
+    }                                                                                      \
   } while (0)
 
 std::string url(int port) {

@@ -90,11 +90,11 @@ TEST(ReplayFilter, WindowIncarnationFreshness) {
   EXPECT_EQ(f.check(c, 1, 10, 0, now, now), V::kAccept);
   EXPECT_EQ(f.check(c, 1, 10, 0, now, now), V::kDuplicate);
   EXPECT_EQ(f.check(c, 1, 10, 5, now, now), V::kAccept);
-  EXPECT_EQ(f.check(c, 1, 10, 3, now, now), V::kAccept);     // reordered, inside the window
+  EXPECT_EQ(f.check(c, 1, 10, 3, now, now), V::kAccept);  // reordered, inside the window
   EXPECT_EQ(f.check(c, 1, 10, 3, now, now), V::kDuplicate);
-  EXPECT_EQ(f.check(c, 1, 10, 1, now, now), V::kBelowWindow);  // 5 - 1 >= 4
+  EXPECT_EQ(f.check(c, 1, 10, 1, now, now), V::kBelowWindow);                   // 5 - 1 >= 4
   EXPECT_EQ(f.check(TeamChannel::kHeartbeat, 1, 10, 0, now, now), V::kAccept);  // per channel
-  EXPECT_EQ(f.check(c, 2, 10, 0, now, now), V::kAccept);                       // per sender
+  EXPECT_EQ(f.check(c, 2, 10, 0, now, now), V::kAccept);                        // per sender
   // Freshness, both directions, at the bound and just beyond.
   EXPECT_EQ(f.check(c, 1, 10, 6, now - 5'000'000, now), V::kAccept);
   EXPECT_EQ(f.check(c, 1, 10, 7, now - 5'000'001, now), V::kStale);
@@ -174,7 +174,7 @@ TEST_F(AuthPipeline, DeliversSignedMessages) {
 
 TEST_F(AuthPipeline, UnsignedAndWrongKeyAreDroppedAndWarned) {
   MemoryTransport outsider(bus, config(1, std::nullopt, clock));  // claims robot 1, no key
-  MemoryTransport wrong(bus, config(3, key(10), clock));           // claims robot 3, other key
+  MemoryTransport wrong(bus, config(3, key(10), clock));          // claims robot 3, other key
   outsider.publish(heartbeat(1));
   wrong.publish(heartbeat(2));
   wrong.publish(heartbeat(3));

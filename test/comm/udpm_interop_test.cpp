@@ -25,13 +25,13 @@ namespace {
 
 using std::chrono::milliseconds;
 
-#define DTPP_REQUIRE_NETNS()                                                              \
-  do {                                                                                    \
-    if (!onlyLoopbackNamespace() ||                                                       \
-        !checkMulticastRoute(parseLcmUrl(kDefaultLcmUrl).group_host_order).ok) {          \
+#define DTPP_REQUIRE_NETNS()                                                               \
+  do {                                                                                     \
+    if (!onlyLoopbackNamespace() ||                                                        \
+        !checkMulticastRoute(parseLcmUrl(kDefaultLcmUrl).group_host_order).ok) {           \
       GTEST_SKIP() << "needs a private loopback-only namespace with the multicast route: " \
-                      "launch_scripts/netns_run.sh <this binary>";                        \
-    }                                                                                     \
+                      "launch_scripts/netns_run.sh <this binary>";                         \
+    }                                                                                      \
   } while (0)
 
 std::string url(int port) {

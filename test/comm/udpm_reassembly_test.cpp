@@ -109,13 +109,13 @@ TEST(UdpmReassembly, ChecksEveryFragmentField) {
     std::size_t len;
   };
   const Case bad[] = {
-      {0, 0, 0, 1, 1},               // empty message
-      {10, 0, 1, 1, 5},              // fragment_no >= fragments_in_msg
-      {10, 0, 0, 0, 5},              // zero fragments
-      {10, 8, 0, 2, 2},              // fragment 0 not at offset 0
-      {10, 0, 0, 2, 11},             // beyond the message
-      {(2u << 20), 0, 0, 40, 10},    // larger than max_message_bytes
-      {3, 0, 0, 4, 1},               // more fragments than bytes
+      {0, 0, 0, 1, 1},             // empty message
+      {10, 0, 1, 1, 5},            // fragment_no >= fragments_in_msg
+      {10, 0, 0, 0, 5},            // zero fragments
+      {10, 8, 0, 2, 2},            // fragment 0 not at offset 0
+      {10, 0, 0, 2, 11},           // beyond the message
+      {(2u << 20), 0, 0, 40, 10},  // larger than max_message_bytes
+      {3, 0, 0, 4, 1},             // more fragments than bytes
   };
   for (const Case& c : bad) {
     FragmentReassembler r;
@@ -209,15 +209,16 @@ TEST(UdpmReassembly, FuzzMillionDatagrams) {
   for (int i = 0; i < 1000000; ++i) {
     const int mode = static_cast<int>(rng() % 3);
     if (mode == 0) {  // random header fields, biased to the interesting values
-      const std::uint32_t sizes[] = {1, 100, 65536, 1u << 20, 0xFFFFFFFFu,
-                                     static_cast<std::uint32_t>(rng())};
+      const std::uint32_t sizes[] = {1,        100,         65536,
+                                     1u << 20, 0xFFFFFFFFu, static_cast<std::uint32_t>(rng())};
       const std::uint32_t size = sizes[rng() % 6];
-      const std::uint32_t offs[] = {0, size, size - 1, 0xFFFFFFF0u, static_cast<std::uint32_t>(rng())};
+      const std::uint32_t offs[] = {0, size, size - 1, 0xFFFFFFF0u,
+                                    static_cast<std::uint32_t>(rng())};
       const std::uint16_t n = static_cast<std::uint16_t>(rng() % 4 == 0 ? rng() : rng() % 4 + 1);
       const std::uint16_t no = static_cast<std::uint16_t>(rng() % 3 == 0 ? rng() : rng() % 4);
       const std::size_t len = rng() % 200;
-      buf = udpmFragmentDatagram(static_cast<std::uint32_t>(rng() % 8), size, offs[rng() % 5],
-                                 no, n, "DTPP_0_BARRIER", base.data(), len);
+      buf = udpmFragmentDatagram(static_cast<std::uint32_t>(rng() % 8), size, offs[rng() % 5], no,
+                                 n, "DTPP_0_BARRIER", base.data(), len);
     } else {  // a real fragment, mutated
       buf = real[rng() % real.size()];
       const int flips = 1 + static_cast<int>(rng() % 4);

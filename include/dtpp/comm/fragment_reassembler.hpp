@@ -22,24 +22,24 @@
 namespace dtpp {
 
 struct ReassemblyLimits {
-  std::size_t max_message_bytes = 1u << 20;    ///< larger announced messages are refused
-  std::size_t max_messages_per_sender = 4;     ///< partial messages per source address
+  std::size_t max_message_bytes = 1u << 20;     ///< larger announced messages are refused
+  std::size_t max_messages_per_sender = 4;      ///< partial messages per source address
   std::size_t max_bytes_per_sender = 2u << 20;  ///< their buffers, per source address
-  std::size_t max_messages = 64;               ///< partial messages in total
-  std::size_t max_bytes = 16u << 20;           ///< their buffers in total
+  std::size_t max_messages = 64;                ///< partial messages in total
+  std::size_t max_bytes = 16u << 20;            ///< their buffers in total
   /// A partial message whose last fragment is older than this is discarded.
   std::chrono::milliseconds timeout{1000};
 };
 
 struct ReassemblyStats {
-  std::uint64_t fragments = 0;     ///< fragment datagrams offered
-  std::uint64_t completed = 0;     ///< messages completed
-  std::uint64_t invalid = 0;       ///< fragments inconsistent with themselves or their message
-  std::uint64_t duplicates = 0;    ///< a fragment number seen before for the same message
-  std::uint64_t unsolicited = 0;   ///< fragment > 0 of no message in progress
-  std::uint64_t unwanted = 0;      ///< fragment 0 of a channel nobody here receives
-  std::uint64_t evicted = 0;       ///< partial messages dropped to respect a memory bound
-  std::uint64_t timed_out = 0;     ///< partial messages dropped by the timeout
+  std::uint64_t fragments = 0;    ///< fragment datagrams offered
+  std::uint64_t completed = 0;    ///< messages completed
+  std::uint64_t invalid = 0;      ///< fragments inconsistent with themselves or their message
+  std::uint64_t duplicates = 0;   ///< a fragment number seen before for the same message
+  std::uint64_t unsolicited = 0;  ///< fragment > 0 of no message in progress
+  std::uint64_t unwanted = 0;     ///< fragment 0 of a channel nobody here receives
+  std::uint64_t evicted = 0;      ///< partial messages dropped to respect a memory bound
+  std::uint64_t timed_out = 0;    ///< partial messages dropped by the timeout
 };
 
 class FragmentReassembler {

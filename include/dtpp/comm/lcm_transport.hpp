@@ -103,8 +103,8 @@ class LcmTransport final : public TeamTransport {
   std::atomic<bool> rx_stop_{false};
   std::mutex rx_mutex_;
   std::condition_variable rx_cv_;
-  std::deque<Received> rx_queue_;                    // guarded by rx_mutex_
-  std::array<int, kNumTeamChannels> rx_count_{};     // queued per channel
+  std::deque<Received> rx_queue_;                 // guarded by rx_mutex_
+  std::array<int, kNumTeamChannels> rx_count_{};  // queued per channel
   std::array<std::uint64_t, kNumTeamChannels> rx_overflow_{};
   std::size_t rx_bytes_ = 0;
   bool rx_failed_ = false;

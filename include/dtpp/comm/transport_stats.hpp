@@ -47,7 +47,7 @@ struct ChannelCounters {
   std::uint64_t dropped_bad_mac = 0;          ///< team key set, MAC does not verify
   std::uint64_t dropped_replayed = 0;         ///< duplicate / old sequence / old incarnation
   std::uint64_t dropped_stale = 0;            ///< send time outside the freshness bound
-  std::uint64_t dropped_queue_overflow = 0;  ///< not part of raw_received (never got that far)
+  std::uint64_t dropped_queue_overflow = 0;   ///< not part of raw_received (never got that far)
   /// Gaps in per-(sender, channel) sequence numbers of delivered messages: an estimate of
   /// messages lost anywhere (network, LCM queue, injection on either side).
   std::uint64_t sequence_gaps = 0;

@@ -21,10 +21,10 @@
 namespace dtpp {
 
 struct UdpmReceiverStats {
-  std::uint64_t datagrams = 0;         ///< datagrams read from the socket
+  std::uint64_t datagrams = 0;          ///< datagrams read from the socket
   std::uint64_t invalid_datagrams = 0;  ///< unparseable (bad magic, header, channel name)
-  std::uint64_t unwanted_short = 0;    ///< short datagrams of channels not received here
-  std::uint64_t delivered = 0;         ///< messages handed to the sink (short or reassembled)
+  std::uint64_t unwanted_short = 0;     ///< short datagrams of channels not received here
+  std::uint64_t delivered = 0;          ///< messages handed to the sink (short or reassembled)
   ReassemblyStats fragments;
 };
 

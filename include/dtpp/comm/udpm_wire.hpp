@@ -51,7 +51,8 @@ UdpmDatagram parseUdpmDatagram(const std::uint8_t* data, std::size_t size);
 /// The datagrams LCM's publish would send for (channel, payload) with message sequence number
 /// `seqno`: one short datagram, or fragments of kUdpmFragmentPayloadMax bytes (channel first).
 /// For tests and attack tools; dtpp itself publishes through LCM.
-std::vector<std::vector<std::uint8_t>> udpmDatagrams(std::uint32_t seqno, const std::string& channel,
+std::vector<std::vector<std::uint8_t>> udpmDatagrams(std::uint32_t seqno,
+                                                     const std::string& channel,
                                                      const std::uint8_t* payload, std::size_t size);
 
 /// One fragment datagram with arbitrary header fields (for crafting hostile input). `channel`

@@ -85,9 +85,8 @@ double FactorGraph::value(const Choice& choice) const {
         found = true;
       }
     if (!found)  // the choice may come from peers' decisions (issue 13)
-      throw ProtocolViolation("FactorGraph::value: agent " +
-                                  std::to_string(problem_.agents[a]) +
-                                  " is not a candidate of the chosen task");
+      throw ProtocolViolation("FactorGraph::value: agent " + std::to_string(problem_.agents[a]) +
+                              " is not a candidate of the chosen task");
   }
   double total = 0.0;
   for (size_t k = 0; k < tables_.size(); ++k) total += tables_[k].value(masks[k]);
