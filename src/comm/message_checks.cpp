@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <tuple>
 #include <vector>
 
 namespace dtpp {
@@ -95,7 +96,8 @@ const char* checkMessage(const dtpp_lcm::maxsum_batch_t& m, const MessageLimits&
   if (!stepOk(m.step, lim)) return "maxsum.step out of range";
   if (m.iteration < 0 || m.iteration > lim.max_iterations) return "maxsum.iteration out of range";
   if (m.changed != 0 && m.changed != 1) return "maxsum.changed not 0/1";
-  if (m.phase < dtpp_lcm::maxsum_batch_t::PHASE_Q || m.phase > dtpp_lcm::maxsum_batch_t::PHASE_DECISION)
+  if (m.phase < dtpp_lcm::maxsum_batch_t::PHASE_Q ||
+      m.phase > dtpp_lcm::maxsum_batch_t::PHASE_DECISION)
     return "maxsum.phase unknown";
   if (!countOk(m.num_entries, m.entries, lim.max_entries)) return "maxsum.num_entries";
   for (const auto& e : m.entries) {
@@ -106,6 +108,15 @@ const char* checkMessage(const dtpp_lcm::maxsum_batch_t& m, const MessageLimits&
     if (e.task == kNoTask) return "maxsum.entry.task is NO_TASK";
     if (!countOk(e.num_values, e.values, lim.max_domain, 1)) return "maxsum.entry.num_values";
     if (!allFinite(e.values)) return "maxsum.entry.values not finite";
+  }
+  // One message per (kind, receiver, task) and iteration: a repeated one could only be a
+  // contradiction the receiving max-sum node would have to arbitrate (issue 13).
+  std::vector<std::tuple<std::int8_t, std::int32_t, std::int32_t>> keys;
+  keys.reserve(m.entries.size());
+  for (const auto& e : m.entries) keys.emplace_back(e.kind, e.receiver, e.task);
+  std::sort(keys.begin(), keys.end());
+  if (std::adjacent_find(keys.begin(), keys.end()) != keys.end()) {
+    return "maxsum.entries repeat (kind, receiver, task)";
   }
   return nullptr;
 }
