@@ -6,6 +6,7 @@
 
 #include "dtpp/ros/conversions.hpp"
 #include "dtpp/ros/param_loader.hpp"
+#include "dtpp/ros/subscriber_handshake.hpp"
 
 namespace dtpp {
 
@@ -31,6 +32,11 @@ KinematicSimulatorNode::KinematicSimulatorNode(ros::NodeHandle& nh, ros::NodeHan
   if (step_timeout_ > 0.0)
     timeout_timer_ =
         nh.createTimer(ros::Duration(0.05), &KinematicSimulatorNode::checkTimeout, this);
+  // ~wait_for_subscribers on the observation topics: no command is handled (ros::spin) before
+  // every expected observer is connected, so none misses an observation.
+  std::vector<ros::Publisher> observation_pubs;
+  for (const auto& [id, pub] : observation_pub_) observation_pubs.push_back(pub);
+  waitForSubscribers(loadSubscriberHandshake(nh, pnh), observation_pubs);
 }
 
 void KinematicSimulatorNode::onCommand(const dtpp::RobotCommand::ConstPtr& msg) {

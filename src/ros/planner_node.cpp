@@ -24,6 +24,7 @@
 #include "dtpp/ros/param_loader.hpp"
 #include "dtpp/ros/ros_robot_link.hpp"
 #include "dtpp/ros/scene_markers.hpp"
+#include "dtpp/ros/subscriber_handshake.hpp"
 #include "dtpp/runtime/planner_runtime.hpp"
 
 namespace dtpp {
@@ -123,6 +124,7 @@ struct PlannerNode::Impl {
   int robot_id = 0;
   int steps = 0;
   std::string record_path;
+  SubscriberHandshake handshake;  // ~wait_for_subscribers before step 0
   ClosedLoopOptions options;
   RuntimeOptions runtime;
   bool heartbeat_thread = true;
@@ -190,6 +192,7 @@ struct PlannerNode::Impl {
       p.fail("die_point", die_point, "must be start, maxsum, ready, committed or commanded");
     runtime.die_point = runtime.die_at_step >= 0 ? *point : DeathPoint::kNone;
     record_path = p.get<std::string>("record", "");
+    handshake = loadSubscriberHandshake(nh, pn);
     markers = p.get<bool>("markers", true);
     AgentId lowest = robot_id;
     for (const AgentSpec& a : scenario.agents) lowest = std::min(lowest, a.id);
@@ -355,6 +358,9 @@ struct PlannerNode::Impl {
                           {"step_seconds", r.step_seconds},
                           {"members", r.members},
                           {"attempts", r.attempts},
+                          {"task_digest", r.task_digest},
+                          {"state_digest", r.state_digest},
+                          {"held_back", r.held_back},
                           {"belief", belief},
                           {"transport", status["transport"]}};
       record << line.dump() << "\n" << std::flush;
@@ -362,8 +368,10 @@ struct PlannerNode::Impl {
   }
 
   int run() {
+    // Appended: a restarted planner (roslaunch respawn) keeps its earlier incarnation's lines.
     std::ofstream record;
-    if (!record_path.empty()) record.open(record_path);
+    if (!record_path.empty()) record.open(record_path, std::ios::app);
+    waitForSubscribers(handshake, {steps_pub, status_pub, markers_pub});
     ROS_INFO("planner %d: %zu robots, %d steps, LCM %s%s%s", robot_id, scenario.agents.size(),
              steps, transport->effectiveUrl().c_str(),
              runtime.external_tasks ? ", external tasks" : "",
@@ -380,6 +388,7 @@ struct PlannerNode::Impl {
     std_msgs::String s;
     s.data = statusJson(nullptr, true).dump();
     status_pub.publish(s);
+    if (record) record << s.data << "\n" << std::flush;  // the final status: "done": true
     ROS_INFO("planner %d: done, %d digest mismatches", robot_id, rt->digestMismatches());
     ros::WallDuration(0.2).sleep();  // let the latched status reach late subscribers
     return rt->digestMismatches() == 0 ? 0 : 3;

@@ -1,22 +1,23 @@
-// rostest node for the fault tests (issue 6 item 5): collects every planner's StepRecord
-// (/dtpp/steps) and status (/dtpp/planner_status, JSON) and the simulator's observations (the
-// true cells), then checks that
+// rostest node for the fault tests (issue 6 item 5). It reads every planner's ~record file (JSON
+// Lines: one line per step with members and digests, and a last "done" line with the final
+// status; a file cannot be missed the way an early message on a latched topic can) and listens to
+// the simulator's observations (the true cells; the simulator's ~wait_for_subscribers holds the
+// first step until this checker is connected), then checks that
 //  - every planner expected to finish did, without digest mismatches;
-//  - at every step all reporting planners agree on the member set and hold the same digests, and
-//    every member reported the step;
+//  - at every step all recording planners agree on the member set and hold the same digests, and
+//    every member recorded the step;
 //  - zero vertex and swap collisions happened in the true world;
 //  - ~dead (if >= 0) left the team, never moved again (unless ~rejoin) and its tasks went to the
 //    others; with ~rejoin it is a member again later;
 //  - ~exact: the records equal dtpp_run's on the same scenario and seed;
 //  - ~expect_fuzz: every planner counted dropped buffers on every channel.
-// Parameters: ~scenario, ~seed (1), ~steps (10), ~timeout (s, 150), ~dead (-1), ~rejoin (false),
-// ~exact (false), ~expect_fuzz (false).
+// Parameters: ~scenario, ~records (comma-separated files), ~seed (1), ~steps (10), ~timeout (s,
+// 150, times DTPP_TEST_TIME_SCALE), ~dead (-1), ~rejoin (false), ~exact (false),
+// ~expect_fuzz (false).
 
 #include <dtpp/Observation.h>
-#include <dtpp/StepRecord.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
-#include <std_msgs/String.h>
 
 #include <algorithm>
 #include <map>
@@ -25,48 +26,27 @@
 #include <set>
 
 #include "dtpp/comm/team_channel.hpp"
+#include "checker_wait.hpp"
 #include "record_check.hpp"
 
 namespace {
 
 std::mutex g_mutex;
-std::map<std::pair<int, int>, dtpp::StepRecord> g_records;  // (step, robot)
-std::map<std::pair<int, int>, nlohmann::json> g_status;     // (step, robot)
-std::map<int, nlohmann::json> g_final;                      // robot -> last done status
-std::map<int, std::map<int, dtpp::Cell>> g_true;            // step -> robot -> cell
-
-void onStep(const dtpp::StepRecord::ConstPtr& m) {
-  std::lock_guard<std::mutex> lock(g_mutex);
-  g_records[{m->step, m->robot_id}] = *m;
-}
-
-void onStatus(const std_msgs::String::ConstPtr& m) {
-  nlohmann::json j = nlohmann::json::parse(m->data, nullptr, false);
-  if (j.is_discarded() || !j.contains("robot")) return;
-  std::lock_guard<std::mutex> lock(g_mutex);
-  const int robot = j["robot"].get<int>();
-  if (j["done"].get<bool>())
-    g_final[robot] = j;
-  else
-    g_status[{j["step"].get<int>(), robot}] = j;
-}
+std::map<int, std::map<int, dtpp::Cell>> g_true;  // step -> robot -> cell
 
 void onObservation(const dtpp::Observation::ConstPtr& m) {
   std::lock_guard<std::mutex> lock(g_mutex);
   g_true[m->step + 1][m->robot_id] = {m->cell.x, m->cell.y};
 }
 
-std::vector<int> members(const nlohmann::json& j) {
-  return j["members"].get<std::vector<int>>();
-}
-
 TEST(FaultChecker, TeamSurvivesAgreesAndNeverCollides) {
   ros::NodeHandle nh, pnh("~");
-  std::string path;
+  std::string path, records;
   int seed = 1, steps = 10, dead = -1;
   double timeout = 150.0;
   bool rejoin = false, exact = false, expect_fuzz = false;
   ASSERT_TRUE(pnh.getParam("scenario", path));
+  ASSERT_TRUE(pnh.getParam("records", records));
   pnh.getParam("seed", seed);
   pnh.getParam("steps", steps);
   pnh.getParam("timeout", timeout);
@@ -75,9 +55,8 @@ TEST(FaultChecker, TeamSurvivesAgreesAndNeverCollides) {
   pnh.getParam("exact", exact);
   pnh.getParam("expect_fuzz", expect_fuzz);
   const dtpp::Scenario sc = dtpp::loadScenario(path);
+  const std::vector<std::string> files = dtpp::test::splitList(records);
   std::vector<ros::Subscriber> subs;
-  subs.push_back(nh.subscribe("/dtpp/steps", 5000, onStep));
-  subs.push_back(nh.subscribe("/dtpp/planner_status", 5000, onStatus));
   std::set<int> finishers;
   for (const dtpp::AgentSpec& a : sc.agents) {
     subs.push_back(
@@ -86,48 +65,65 @@ TEST(FaultChecker, TeamSurvivesAgreesAndNeverCollides) {
     std::lock_guard<std::mutex> lock(g_mutex);
     g_true[0][a.id] = a.start;
   }
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout);
-  while (ros::ok() && ros::WallTime::now() < deadline) {
-    ros::spinOnce();
-    {
-      std::lock_guard<std::mutex> lock(g_mutex);
-      bool all = true;
-      for (int id : finishers) all = all && g_final.count(id);
-      if (all) break;
-    }
-    ros::WallDuration(0.02).sleep();
-  }
-  ros::WallDuration(0.5).sleep();  // last observations
-  ros::spinOnce();
+  // Wait for the planners' "done" lines, then for the observations that led to their last
+  // step (published before that step could be recorded).
+  std::map<int, std::string> final_lines;
+  const bool finished = dtpp::test::spinUntil(
+      [&] {
+        final_lines = dtpp::test::readFinalStatuses(files);
+        for (int id : finishers)
+          if (!final_lines.count(id)) return false;
+        return true;
+      },
+      timeout);
+  for (int id : finishers)
+    ASSERT_TRUE(final_lines.count(id))
+        << "planner " << id << " wrote no final status (\"done\") to its record within "
+        << timeout * dtpp::test::testTimeScale() << " s (records: " << records << ")";
+  ASSERT_TRUE(finished);
+  const bool observed = dtpp::test::spinUntil(
+      [&] {
+        std::lock_guard<std::mutex> lock(g_mutex);
+        if (!g_true.count(steps)) return false;
+        for (int id : finishers)
+          if (!g_true[steps].count(id)) return false;
+        return true;
+      },
+      30.0);
+  const dtpp::test::RecordedDecisions recs = dtpp::test::readRecordFiles(files);
   std::lock_guard<std::mutex> lock(g_mutex);
+  ASSERT_TRUE(observed) << "the observations of step " << steps - 1
+                        << " did not arrive (the simulator published them before the planners "
+                           "recorded step "
+                        << steps << ")";
 
   // Finished, without digest mismatches.
+  std::map<int, nlohmann::json> finals;
+  for (const auto& [id, line] : final_lines) finals[id] = nlohmann::json::parse(line);
   for (int id : finishers) {
-    ASSERT_TRUE(g_final.count(id)) << "planner " << id << " did not finish in time";
-    EXPECT_EQ(g_final[id]["digest_mismatches"].get<int>(), 0) << "planner " << id;
+    EXPECT_EQ(finals[id]["digest_mismatches"].get<int>(), 0) << "planner " << id;
   }
 
   // Agreement at every step.
   std::map<int, std::vector<int>> view;
   for (int t = 0; t <= steps; ++t) {
-    const nlohmann::json* first = nullptr;
-    for (const auto& [key, j] : g_status) {
+    const dtpp::test::RecordedDecision* first = nullptr;
+    for (const auto& [key, r] : recs) {
       if (key.first != t) continue;
       if (!first) {
-        first = &j;
-        view[t] = members(j);
+        first = &r;
+        view[t] = r.members;
       }
-      EXPECT_EQ(members(j), view[t]) << "t=" << t << " robot " << key.second;
-      EXPECT_EQ(j["task_digest"], (*first)["task_digest"]) << "t=" << t << " robot " << key.second;
-      EXPECT_EQ(j["state_digest"], (*first)["state_digest"])
-          << "t=" << t << " robot " << key.second;
-      EXPECT_TRUE(j["digests_agree"].get<bool>()) << "t=" << t << " robot " << key.second;
+      EXPECT_EQ(r.members, view[t]) << "t=" << t << " robot " << key.second;
+      EXPECT_EQ(r.task_digest, first->task_digest) << "t=" << t << " robot " << key.second;
+      EXPECT_EQ(r.state_digest, first->state_digest) << "t=" << t << " robot " << key.second;
+      EXPECT_TRUE(r.digests_agree) << "t=" << t << " robot " << key.second;
     }
-    ASSERT_TRUE(first) << "nobody reported step " << t;
+    ASSERT_TRUE(first) << "no planner recorded step " << t;
+    EXPECT_FALSE(view[t].empty()) << "t=" << t << ": record without members";
     for (int a : view[t]) {
-      if (a == dead && !g_status.count({t, a})) continue;  // died at this step after committing
-      EXPECT_TRUE(g_status.count({t, a})) << "member " << a << " did not report step " << t;
-      EXPECT_TRUE(g_records.count({t, a})) << "member " << a << " has no StepRecord at " << t;
+      if (a == dead && !recs.count({t, a})) continue;  // died at this step after committing
+      EXPECT_TRUE(recs.count({t, a})) << "member " << a << " did not record step " << t;
     }
   }
 
@@ -176,13 +172,13 @@ TEST(FaultChecker, TeamSurvivesAgreesAndNeverCollides) {
       }
     }
     int committed = 0;
-    for (const auto& [key, r] : g_records)
-      if (key.first > left && key.second != dead && r.committed) ++committed;
+    for (const auto& [key, r] : recs)
+      if (key.first > left && key.second != dead && r.commitment) ++committed;
     EXPECT_GT(committed, 0) << "nobody took a task after robot " << dead << " left";
   }
 
   if (expect_fuzz) {
-    for (const auto& [id, j] : g_final)
+    for (const auto& [id, j] : finals)
       for (dtpp::TeamChannel c : dtpp::kAllTeamChannels) {
         const auto& ch = j["channels"][dtpp::teamChannelSuffix(c)];
         const auto dropped = ch["dropped_malformed"].get<std::uint64_t>() +
@@ -194,23 +190,14 @@ TEST(FaultChecker, TeamSurvivesAgreesAndNeverCollides) {
         EXPECT_GT(ch["dropped_malformed"].get<std::uint64_t>(), 0u)
             << "planner " << id << " " << dtpp::teamChannelSuffix(c);
       }
-    EXPECT_EQ(g_final.size(), sc.agents.size());
+    EXPECT_EQ(finals.size(), sc.agents.size());
   }
 
   if (exact) {
-    dtpp::test::RecordedDecisions recorded;
-    for (const auto& [key, m] : g_records) {
-      dtpp::test::RecordedDecision& d = recorded[key];
-      d.cell = {m.cell.x, m.cell.y};
-      if (m.committed) d.commitment = m.commitment;
-      d.action = m.action;
-      d.expected_pure_reward = m.expected_pure_reward;
-      d.digests_agree = m.digests_agree;
-    }
     // Agreement is asserted above on every planner's status, step by step.
     dtpp::test::OfflineCompareOptions compare;
     compare.check_digests = false;
-    dtpp::test::expectOfflineDecisions(sc, static_cast<std::uint64_t>(seed), steps, recorded,
+    dtpp::test::expectOfflineDecisions(sc, static_cast<std::uint64_t>(seed), steps, recs,
                                        compare);
   }
 }

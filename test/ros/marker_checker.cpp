@@ -6,7 +6,8 @@
 // which is how a MarkerArray is matched to its step. The received messages are also replayed into
 // an rviz-like store (MarkerStore): no two publishers may write the same (ns, id), and after
 // each message the store must hold exactly what that publisher shows now (its DELETEs work).
-// Parameters: ~scenario, ~seed, ~steps, ~records (comma-separated files), ~timeout (s).
+// Parameters: ~scenario, ~seed, ~steps, ~records (comma-separated files), ~timeout (s, times
+// DTPP_TEST_TIME_SCALE).
 
 #include <dtpp/StepRecord.h>
 #include <gtest/gtest.h>
@@ -16,6 +17,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "dtpp/core/loop/closed_loop.hpp"
@@ -24,6 +26,7 @@
 #include "dtpp/render/grid_scene.hpp"
 #include "dtpp/ros/marker_scene.hpp"
 #include "dtpp/ros/scene_markers.hpp"
+#include "checker_wait.hpp"
 #include "record_check.hpp"
 
 namespace {
@@ -45,6 +48,23 @@ void onMarkers(const ros::MessageEvent<const visualization_msgs::MarkerArray>& e
 }
 void onStep(const dtpp::StepRecord::ConstPtr& m) {
   g_steps[{m->robot_id, m->header.stamp}] = m->step;
+}
+
+// True once every robot's MarkerArray of step `last` (stamped like its StepRecord) arrived.
+bool lastMarkersArrived(const dtpp::Scenario& sc, int last) {
+  for (const dtpp::AgentSpec& a : sc.agents) {
+    std::optional<ros::Time> stamp;
+    for (const auto& [key, t] : g_steps)
+      if (key.first == a.id && t == last) stamp = key.second;
+    if (!stamp) return false;
+    bool seen = false;
+    for (const Received& rx : g_markers)
+      for (const Marker& m : rx.msg.markers)
+        seen = seen || (m.ns == "robot_footprints" && m.action == Marker::ADD && m.id == a.id &&
+                         m.header.stamp == *stamp);
+    if (!seen) return false;
+  }
+  return true;
 }
 
 // The namespaces of the world layer that depend on the belief (docs/render_live.md).
@@ -70,25 +90,23 @@ TEST(PlannerMarkers, MatchRecordsAndOfflineLoop) {
   const int n = static_cast<int>(sc.agents.size());
   const size_t expected = static_cast<size_t>((steps + 1) * n);
   const std::vector<std::string> record_files = dtpp::test::splitList(records);
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout);
-  while (ros::ok() && ros::WallTime::now() < deadline) {
-    ros::spinOnce();
-    g_records = dtpp::test::readRecordFiles(record_files);
-    if (g_records.size() >= expected && g_steps.size() >= expected) break;
-    ros::WallDuration(0.05).sleep();
-  }
+  // The planners' start handshake (~wait_for_subscribers) holds step 0 until this node listens,
+  // so every StepRecord and MarkerArray reaches it; the files are read as they grow.
+  const bool complete = dtpp::test::spinUntil(
+      [&] {
+        g_records = dtpp::test::readRecordFiles(record_files);
+        return g_records.size() >= expected && g_steps.size() >= expected &&
+               lastMarkersArrived(sc, steps);
+      },
+      timeout);
   ASSERT_EQ(g_records.size(), expected) << "not every robot recorded every step in time";
-  ASSERT_EQ(g_steps.size(), expected) << "not every StepRecord arrived";
+  ASSERT_EQ(g_steps.size(), expected) << "not every StepRecord arrived on /dtpp/steps";
+  ASSERT_TRUE(complete) << "the MarkerArrays of step " << steps << " did not arrive within "
+                        << timeout * dtpp::test::testTimeScale() << " s";
   // The belief checks below need the marginals in every record (~record field "belief").
   for (const auto& [key, r] : g_records)
     ASSERT_EQ(static_cast<int>(r.belief.size()), sc.world.numUncertain())
         << "t=" << key.first << " robot " << key.second << ": record without the belief";
-  // The markers of the last step leave right after its StepRecord: give them a moment.
-  const ros::WallTime linger = ros::WallTime::now() + ros::WallDuration(1.0);
-  while (ros::ok() && ros::WallTime::now() < linger) {
-    ros::spinOnce();
-    ros::WallDuration(0.02).sleep();
-  }
 
   // Offline truth: the reference loop the team reproduces (step_checker checks the decisions).
   const dtpp::ScenarioModels models(sc);

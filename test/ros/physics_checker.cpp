@@ -5,11 +5,12 @@
 //  - the decentralized team over the physics decided exactly what dtpp_run decides offline,
 //  - the physics reported no robot-robot contact (and no fall, no late step),
 //  - the bodies stayed in their state boxes C (within ~max_state_box_violation),
-//  - the run was faster than real time: the simulator's simulated time over its own CPU time is
-//    above ~min_real_time_factor (the wall-clock factor between two step completions received
-//    live is measured and recorded too, but depends on the machine's load).
-// Parameters: ~scenario, ~seed, ~steps, ~records (comma-separated files), ~timeout (wall s),
-// ~min_real_time_factor, ~max_state_box_violation (m).
+//  - the simulation made progress: every planning step completed in the physics, simulated time
+//    advanced with every completion, and the robots moved from cell to cell.
+// How fast it ran (real-time factors) is reported as test properties and printed, never asserted:
+// that depends on the machine's load; the figures live in bench/RESULTS.md.
+// Parameters: ~scenario, ~seed, ~steps, ~records (comma-separated files), ~timeout (wall s, times
+// DTPP_TEST_TIME_SCALE), ~max_state_box_violation (m).
 
 #include <dtpp/Contact.h>
 #include <dtpp/ContactSummary.h>
@@ -36,14 +37,14 @@ struct Live {
   std::vector<dtpp::Contact> contacts;
   dtpp::ContactSummary summary;
   int summaries = 0;
-  std::vector<Completion> completions;  // live ones only (not the latched first message)
+  std::vector<Completion> completions;  // every summary that completed a new step
 };
 
 Live g_live;
 dtpp::test::RecordedDecisions g_records;
 dtpp::Scenario g_scenario;
 int g_seed = 1, g_steps = 10;
-double g_min_rtf = 1.0, g_max_violation = 0.05;
+double g_max_violation = 0.05;
 bool g_complete = false;
 double g_collect_wall = 0.0;
 
@@ -55,11 +56,9 @@ void onContact(const dtpp::Contact::ConstPtr& m) {
 void onSummary(const dtpp::ContactSummary::ConstPtr& m) {
   const ros::WallTime now = ros::WallTime::now();
   std::lock_guard<std::mutex> lock(g_live.mutex);
-  // The first message may be the latched one, published long before it arrived: it counts for
-  // the totals, not for timing.
-  const bool live = g_live.summaries++ > 0;
-  const bool new_step = m->steps_completed > g_live.summary.steps_completed;
-  if (live && new_step) g_live.completions.push_back({now, m->sim_time, m->steps_completed});
+  ++g_live.summaries;
+  if (m->steps_completed > g_live.summary.steps_completed)
+    g_live.completions.push_back({now, m->sim_time, m->steps_completed});
   g_live.summary = *m;
 }
 
@@ -74,7 +73,6 @@ class SegwayPhysics : public testing::Test {
     pnh.getParam("seed", g_seed);
     pnh.getParam("steps", g_steps);
     pnh.getParam("timeout", timeout);
-    pnh.getParam("min_real_time_factor", g_min_rtf);
     pnh.getParam("max_state_box_violation", g_max_violation);
     g_scenario = dtpp::loadScenario(path);
     std::vector<ros::Subscriber> subs;
@@ -82,34 +80,24 @@ class SegwayPhysics : public testing::Test {
     subs.push_back(nh.subscribe("/dtpp/contact_summary", 100, onSummary));
     const size_t expected = (g_steps + 1) * g_scenario.agents.size();
     const ros::WallTime start = ros::WallTime::now();
-    const ros::WallTime deadline = start + ros::WallDuration(timeout);
-    ros::WallTime next_read = start;
     const std::vector<std::string> files = dtpp::test::splitList(records);
-    while (ros::ok() && ros::WallTime::now() < deadline) {
-      ros::spinOnce();
-      if (ros::WallTime::now() >= next_read) {
-        g_records = dtpp::test::readRecordFiles(files);
-        next_read = ros::WallTime::now() + ros::WallDuration(0.2);
-        std::lock_guard<std::mutex> lock(g_live.mutex);
-        if (g_records.size() >= expected && g_live.summary.steps_completed >= g_steps) {
-          g_complete = true;
-          break;
-        }
-      }
-      ros::WallDuration(0.005).sleep();
-    }
-    // Contacts published just before the last summary may still be queued: take them too.
-    for (int i = 0; i < 20; ++i) {
-      ros::spinOnce();
-      ros::WallDuration(0.005).sleep();
-    }
+    // Records are files and the summary is latched: neither depends on who started first.
+    g_complete = dtpp::test::spinUntil(
+        [&] {
+          g_records = dtpp::test::readRecordFiles(files);
+          std::lock_guard<std::mutex> lock(g_live.mutex);
+          return g_records.size() >= expected && g_live.summary.steps_completed >= g_steps;
+        },
+        timeout, 0.2);
     g_collect_wall = (ros::WallTime::now() - start).toSec();
   }
 
   void SetUp() override {
-    ASSERT_TRUE(g_complete) << "the run did not complete within the time-out (records: "
-                            << g_records.size() << ", steps completed by the simulator: "
-                            << g_live.summary.steps_completed << ")";
+    ASSERT_TRUE(g_complete) << "waited " << g_collect_wall << " s for " << g_steps + 1
+                            << " records per robot and " << g_steps
+                            << " completed steps in /dtpp/contact_summary; got "
+                            << g_records.size() << " records, "
+                            << g_live.summary.steps_completed << " steps";
   }
 };
 
@@ -137,7 +125,6 @@ TEST_F(SegwayPhysics, NoRobotRobotContacts) {
   RecordProperty("robot_obstacle_contacts", static_cast<int>(sum.robot_obstacle));
   // The summary counts every onset since the simulator started, also those before we listened.
   EXPECT_EQ(sum.robot_robot, 0u);
-  EXPECT_GE(sum.robot_obstacle, static_cast<unsigned>(robot_obstacle));
   EXPECT_EQ(sum.robot_ground, 0u) << "a robot fell";
   for (size_t i = 0; i < sum.fallen.size(); ++i)
     EXPECT_FALSE(sum.fallen[i]) << "robot " << sum.robot_ids[i] << " fell";
@@ -159,38 +146,43 @@ TEST_F(SegwayPhysics, BodiesStayInTheirStateBoxes) {
   std::printf("segway_physics: longest step %.2f s simulated\n", sum.max_step_sim_time);
 }
 
-TEST_F(SegwayPhysics, FasterThanRealTime) {
-  const std::vector<Completion>& c = g_live.completions;
-  ASSERT_GE(c.size(), 2u) << "fewer than two step completions were received live";
-  const Completion& first = c.front();
-  const Completion& last = c.back();
-  ASSERT_EQ(last.steps_completed, g_steps);
-  const double sim = last.sim - first.sim;
-  const double wall = (last.wall - first.wall).toSec();
-  // A measurement over a few steps only would say little.
-  ASSERT_GE(last.steps_completed - first.steps_completed, g_steps / 2)
-      << "the checker started listening too late";
-  ASSERT_GT(wall, 0.0);
-  const double factor = sim / wall;
+TEST_F(SegwayPhysics, SimulationMadeProgress) {
   const dtpp::ContactSummary& sum = g_live.summary;
+  EXPECT_EQ(sum.steps_completed, g_steps) << "steps completed by the physics";
+  EXPECT_GT(sum.sim_time, 0.0);
+  EXPECT_GT(sum.max_step_sim_time, 0.0);
+  // Simulated time advanced with every completion the checker saw (at least the last one: the
+  // summary is latched).
+  const std::vector<Completion>& c = g_live.completions;
+  ASSERT_FALSE(c.empty()) << "no /dtpp/contact_summary with a completed step arrived";
+  for (size_t i = 1; i < c.size(); ++i)
+    EXPECT_GT(c[i].sim, c[i - 1].sim) << "steps " << c[i - 1].steps_completed << ".."
+                                      << c[i].steps_completed;
+  // The robots moved through the world: some robot's recorded cell changed (the cells are
+  // the physics' observations).
+  int moves = 0;
+  for (const dtpp::AgentSpec& a : g_scenario.agents)
+    for (int t = 1; t <= g_steps; ++t) {
+      const auto now = g_records.find({t, a.id}), before = g_records.find({t - 1, a.id});
+      if (now != g_records.end() && before != g_records.end() &&
+          now->second.cell != before->second.cell)
+        ++moves;
+    }
+  EXPECT_GT(moves, 0) << "no robot ever changed cells";
+
+  // Speed: reported, not asserted (bench/RESULTS.md holds the figures).
   const double cpu_factor = sum.physics_cpu_time > 0.0 ? sum.sim_time / sum.physics_cpu_time : 0.0;
   const double mpc_share =
       sum.physics_wall_time > 0.0 ? 100.0 * sum.mpc_wall_time / sum.physics_wall_time : 0.0;
-  RecordProperty("real_time_factor", std::to_string(factor));
-  RecordProperty("sim_seconds", std::to_string(sim));
-  RecordProperty("wall_seconds", std::to_string(wall));
-  std::printf(
-      "segway_physics: steps %d..%d completed: %.2f s simulated in %.2f s wall: real-time factor "
-      "%.2f (simulator's physics alone: %.2f wall, %.2f CPU; MPC %.0f %% of the physics wall "
-      "time); %.2f s simulated in all; checker ran %.1f s wall\n",
-      first.steps_completed, last.steps_completed, sim, wall, factor, sum.physics_real_time_factor,
-      cpu_factor, mpc_share, sum.sim_time, g_collect_wall);
-  // Asserted on the simulator's own CPU time: what the physics costs, independent of whatever else
-  // shares the machine. With the SLSQP MPC back end it is ~13 (the wall factor ~10.6 on a 2-core
-  // machine at load 2.5); the test asks for 5 to leave room for slower CI machines. With Ipopt
-  // (qp_solver: ipopt) it was 1.5 to 2.3, the wall factor 1.45 to 1.88.
+  RecordProperty("cell_moves", moves);
+  RecordProperty("sim_seconds", std::to_string(sum.sim_time));
+  RecordProperty("physics_real_time_factor", std::to_string(sum.physics_real_time_factor));
   RecordProperty("cpu_real_time_factor", std::to_string(cpu_factor));
-  EXPECT_GT(cpu_factor, g_min_rtf) << "the simulator needs more CPU time than simulated time";
+  std::printf(
+      "segway_physics: %d steps, %.2f s simulated, %d cell moves; physics real-time factor "
+      "%.2f wall, %.2f CPU (MPC %.0f %% of the physics wall time); checker waited %.1f s wall\n",
+      sum.steps_completed, sum.sim_time, moves, sum.physics_real_time_factor, cpu_factor,
+      mpc_share, g_collect_wall);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -36,6 +37,9 @@ RecordedDecisions readRecordFiles(const std::vector<std::string>& files) {
         r.expected_pure_reward = j.at("expected_pure_reward").get<double>();
         r.digests_agree = j.at("digests_agree").get<bool>();
         if (j.contains("belief")) r.belief = j.at("belief").get<std::vector<double>>();
+        if (j.contains("members")) r.members = j.at("members").get<std::vector<AgentId>>();
+        if (j.contains("task_digest")) r.task_digest = j.at("task_digest").get<std::int64_t>();
+        if (j.contains("state_digest")) r.state_digest = j.at("state_digest").get<std::int64_t>();
         out[{j.at("t").get<Time>(), j.at("robot").get<AgentId>()}] = r;
       } catch (const nlohmann::json::exception&) {
         continue;  // not a step record
@@ -43,6 +47,31 @@ RecordedDecisions readRecordFiles(const std::vector<std::string>& files) {
     }
   }
   return out;
+}
+
+std::map<AgentId, std::string> readFinalStatuses(const std::vector<std::string>& files) {
+  std::map<AgentId, std::string> out;
+  for (const std::string& f : files) {
+    std::ifstream in(f);
+    std::string line;
+    while (std::getline(in, line)) {
+      const auto j = nlohmann::json::parse(line, nullptr, false);
+      if (j.is_discarded() || !j.is_object() || !j.contains("robot") || !j.contains("done"))
+        continue;
+      if (!j["robot"].is_number_integer() || !j["done"].is_boolean() || !j["done"].get<bool>())
+        continue;
+      out[j["robot"].get<AgentId>()] = line;
+    }
+  }
+  return out;
+}
+
+double testTimeScale() {
+  const char* text = std::getenv("DTPP_TEST_TIME_SCALE");
+  if (!text) return 1.0;
+  char* end = nullptr;
+  const double v = std::strtod(text, &end);
+  return end != text && *end == '\0' && v > 0.0 && v < 1e6 ? v : 1.0;
 }
 
 OfflineComparison expectOfflineDecisions(const Scenario& sc, std::uint64_t seed, int steps,

@@ -7,6 +7,7 @@
 // exactly what the offline closed loop (paper, Algorithm 1 run centrally, = dtpp_run) decides for
 // the same scenario and seed. Uses gtest assertions: link gtest.
 
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -27,6 +28,10 @@ struct RecordedDecision {
   bool digests_agree = false;         ///< every robot held the same task set and belief
   /// Marginal probabilities of the uncertain cells (~record field "belief"; empty if absent).
   std::vector<double> belief;
+  /// The team this robot stepped with, and the digests it held (fields members, task_digest,
+  /// state_digest; empty / 0 if absent).
+  std::vector<AgentId> members;
+  std::int64_t task_digest = 0, state_digest = 0;
 };
 
 /// Decisions by (step, robot).
@@ -39,6 +44,15 @@ std::vector<std::string> splitList(const std::string& comma_separated);
 /// so a line that does not parse (the one being written), lacks a field or is not a step record
 /// is skipped, and a file that does not exist yet counts as empty. Never throws for file content.
 RecordedDecisions readRecordFiles(const std::vector<std::string>& files);
+
+/// The last line a planner writes to its ~record file when it finishes: its final status (the
+/// /dtpp/planner_status JSON with "done": true: digest_mismatches, channel counters, ...).
+/// Robot -> that object; robots that did not finish (yet) are absent. Never throws.
+std::map<AgentId, std::string> readFinalStatuses(const std::vector<std::string>& files);
+
+/// DTPP_TEST_TIME_SCALE from the environment (a positive number; 1 when unset or malformed):
+/// every checker multiplies its time-outs by it, so a slow machine can be given more time.
+double testTimeScale();
 
 struct OfflineCompareOptions {
   /// Also expect digests_agree on every record.

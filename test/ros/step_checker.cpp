@@ -1,11 +1,13 @@
 // rostest node: reads every planner node's step records (the JSON Lines each planner writes with
 // ~record; files, unlike a latched topic, do not depend on who started first) and checks that the
 // decentralized team decided exactly what dtpp_run decides offline for the same scenario and seed.
-// Parameters: ~scenario, ~seed, ~steps, ~records (comma-separated files), ~timeout (s).
+// Parameters: ~scenario, ~seed, ~steps, ~records (comma-separated files), ~timeout (s, times
+// DTPP_TEST_TIME_SCALE).
 
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 
+#include "checker_wait.hpp"
 #include "record_check.hpp"
 
 namespace {
@@ -24,13 +26,15 @@ TEST(DecentralizedTeam, ReproducesTheOfflineLoop) {
   const size_t expected = (steps + 1) * sc.agents.size();
   const std::vector<std::string> files = dtpp::test::splitList(records);
   dtpp::test::RecordedDecisions recorded;
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout);
-  while (ros::ok() && ros::WallTime::now() < deadline) {
-    recorded = dtpp::test::readRecordFiles(files);
-    if (recorded.size() >= expected) break;
-    ros::WallDuration(0.2).sleep();
-  }
-  ASSERT_EQ(recorded.size(), expected) << "not every robot reported every step in time";
+  dtpp::test::spinUntil(
+      [&] {
+        recorded = dtpp::test::readRecordFiles(files);
+        return recorded.size() >= expected;
+      },
+      timeout, 0.2);
+  ASSERT_EQ(recorded.size(), expected)
+      << "waited " << timeout * dtpp::test::testTimeScale() << " s for " << steps + 1
+      << " step records of every robot in " << records;
   dtpp::test::expectOfflineDecisions(sc, static_cast<std::uint64_t>(seed), steps, recorded);
 }
 
