@@ -40,6 +40,14 @@
 
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
+  <!-- rviz and the robot models (issue 14): rviz:=true, robot_models:=true, bag:=FILE -->
+  <exec_depend>rviz</exec_depend>
+  <exec_depend>robot_state_publisher</exec_depend>
+  <exec_depend>rosbag</exec_depend>
+  <exec_depend>x11-utils</exec_depend>
+  <test_depend>xvfb</test_depend>
+  <test_depend>imagemagick</test_depend>
+  <test_depend>python3-numpy</test_depend>
 
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>

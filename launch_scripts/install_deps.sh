@@ -20,6 +20,8 @@ packages=(
   ros-std-srvs libstd-srvs-dev python3-std-srvs
   # tests, plots, private network namespaces
   libgtest-dev googletest python3-matplotlib python3-numpy python3-yaml iproute2 util-linux
+  # rviz, robot models, bags; the rviz screenshot test (Xvfb, ImageMagick's import)
+  rviz ros-robot-state-publisher liburdf-dev python3-rosbag x11-utils xvfb imagemagick
 )
 extra=()
 if [ -f "$(dirname "$0")/extra_packages.txt" ]; then

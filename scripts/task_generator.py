@@ -234,8 +234,8 @@ def main():
     def on_step(msg):
         current[0] = max(current[0], msg.step)
 
-    pub = rospy.Publisher("/dtpp/tasks", Task, queue_size=1000)
-    rospy.Subscriber("/dtpp/steps", StepRecord, on_step, queue_size=1000)
+    pub = rospy.Publisher("dtpp/tasks", Task, queue_size=1000)
+    rospy.Subscriber("dtpp/steps", StepRecord, on_step, queue_size=1000)
     rospy.loginfo("%s: %s mode, seed %d, %s", node, mode, seed, path)
     period = rospy.Rate(rate)
     while not rospy.is_shutdown():

@@ -6,6 +6,7 @@
 
 #include "dtpp/ros/conversions.hpp"
 #include "dtpp/ros/param_loader.hpp"
+#include "dtpp/ros/ros_names.hpp"
 
 namespace dtpp {
 
@@ -14,18 +15,30 @@ KinematicSimulatorNode::KinematicSimulatorNode(ros::NodeHandle& nh, ros::NodeHan
   scenario_ = loadScenario(p.requiredString("scenario"));
   const int seed = p.get<int>("seed", 1);
   step_timeout_ = p.getInRange("step_timeout", 0.0, 0.0, 3600.0);
+  step_duration_ = p.getInRange("step_duration", 1.0, 1e-3, 3600.0);
+  frame_prefix_ = ros_names::framePrefix();
   world_ = std::make_unique<KinematicWorld>(scenario_, static_cast<std::uint64_t>(seed));
+  std::vector<geometry_msgs::TransformStamped> map_to_odom;
   for (const AgentSpec& a : scenario_.agents) {
-    const std::string ns = "/robot_" + std::to_string(a.id);
-    observation_pub_[a.id] = nh.advertise<dtpp::Observation>(ns + "/observation", 50, true);
-    odom_pub_[a.id] = nh.advertise<nav_msgs::Odometry>(ns + "/odom", 10);
-    command_subs_.push_back(
-        nh.subscribe(ns + "/command", 50, &KinematicSimulatorNode::onCommand, this));
+    using namespace ros_names;
+    observation_pub_[a.id] =
+        nh.advertise<dtpp::Observation>(robotTopic(a.id, kObservationLeaf), 50, true);
+    odom_pub_[a.id] = nh.advertise<nav_msgs::Odometry>(robotTopic(a.id, kOdomLeaf), 10);
+    command_subs_.push_back(nh.subscribe(robotTopic(a.id, kCommandLeaf), 50,
+                                         &KinematicSimulatorNode::onCommand, this));
+    cells_[a.id] = a.start;
+    axle_height_[a.id] = ros_conv::axleHeight(a.kind);
+    velocity_[a.id] = Eigen::Vector2d::Zero();
+    map_to_odom.push_back(ros_conv::mapToOdom(odomFrame(frame_prefix_, a.id)));
   }
+  static_tf_.sendTransform(map_to_odom);
+  grid_pub_ = nh.advertise<nav_msgs::OccupancyGrid>(ros_names::kGridTopic, 1, true);
+  grid_pub_.publish(ros_conv::occupancyGrid(scenario_.world, scenario_.cell_size));
   pose_timer_ = nh.createTimer(ros::Duration(0.1), &KinematicSimulatorNode::publishPoses, this);
   truth_markers_ = p.get<bool>("truth_markers", false);
   if (truth_markers_) {
-    markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("/dtpp/markers", 10, true);
+    markers_pub_ =
+        nh.advertise<visualization_msgs::MarkerArray>(ros_names::kMarkersTopic, 10, true);
     publishTruth();
   }
   if (step_timeout_ > 0.0)
@@ -61,10 +74,14 @@ void KinematicSimulatorNode::publishStep(Time completed) {
     if (!arrival) continue;
     dtpp::Observation m;
     m.header.stamp = ros::Time::now();
-    m.header.frame_id = "map";
+    m.header.frame_id = ros_names::kMapFrame;
     m.robot_id = a.id;
     m.step = completed;
     m.cell = ros_conv::toMsg(arrival->cell);
+    const Cell& from = cells_[a.id];
+    velocity_[a.id] = Eigen::Vector2d(arrival->cell.x - from.x, arrival->cell.y - from.y) *
+                      (scenario_.cell_size / step_duration_);
+    cells_[a.id] = arrival->cell;
     m.observation = static_cast<std::uint32_t>(arrival->observation);
     for (int i = 0; i < scenario_.world.numUncertain(); ++i)
       m.blocked.push_back(((arrival->observation >> i) & 1) != 0);
@@ -89,16 +106,20 @@ void KinematicSimulatorNode::publishPoses(const ros::TimerEvent&) {
     const geometry_msgs::Point p = ros_conv::cellCentre(cell, scenario_.cell_size);
     nav_msgs::Odometry odom;
     odom.header.stamp = now;
-    odom.header.frame_id = "map";
-    odom.child_frame_id = "robot_" + std::to_string(id) + "/base_link";
+    odom.header.frame_id = ros_names::odomFrame(frame_prefix_, id);
+    odom.child_frame_id = ros_names::baseFrame(frame_prefix_, id);
     odom.pose.pose.position = p;
+    odom.pose.pose.position.z = axle_height_[id];
     odom.pose.pose.orientation.w = 1.0;
+    odom.twist.twist.linear.x = velocity_[id].x();
+    odom.twist.twist.linear.y = velocity_[id].y();
     odom_pub_[id].publish(odom);
     geometry_msgs::TransformStamped tf;
     tf.header = odom.header;
     tf.child_frame_id = odom.child_frame_id;
     tf.transform.translation.x = p.x;
     tf.transform.translation.y = p.y;
+    tf.transform.translation.z = axle_height_[id];
     tf.transform.rotation.w = 1.0;
     tf_.sendTransform(tf);
   }

@@ -78,11 +78,16 @@ Scene sceneFromMarkers(const std::vector<SceneMarker>& markers, const MarkerScen
 
   std::map<std::string, int> ns_count;
   std::vector<const SceneMarker*> footprints;
+  std::map<int, std::string> labels;  // robot id -> legend label
   Eigen::AlignedBox3d world, solid;
   double cell_size = 0.0;
   for (const SceneMarker& m : markers) {
     if (m.ns == kSceneInfoNs) {
       (m.id == 0 ? scene.title : scene.subtitle) = m.text;
+      continue;
+    }
+    if (m.ns == kLegendNs) {  // legend rows, not drawn in 3D
+      labels[m.id] = m.text;
       continue;
     }
     scene.markers.push_back(m);
@@ -138,7 +143,7 @@ Scene sceneFromMarkers(const std::vector<SceneMarker>& markers, const MarkerScen
       lg.push_back({LegendSwatch::kHeader, scene.overlay.text, "Robots"});
       for (const SceneMarker* f : footprints)
         lg.push_back({LegendSwatch::kDisc, f->color.withAlpha(1.0f),
-                      f->text.empty() ? "R" + std::to_string(f->id) : f->text});
+                      labels.count(f->id) ? labels[f->id] : "R" + std::to_string(f->id)});
     }
   }
   return scene;

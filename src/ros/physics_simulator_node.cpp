@@ -8,6 +8,7 @@
 #include <nav_msgs/Odometry.h>
 #include <ros/callback_queue.h>
 #include <rosgraph_msgs/Clock.h>
+#include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 
 #include <algorithm>
@@ -22,6 +23,7 @@
 #include "dtpp/ros/conversions.hpp"
 #include "dtpp/ros/param_loader.hpp"
 #include "dtpp/ros/physics_bridge.hpp"
+#include "dtpp/ros/ros_names.hpp"
 #include "dtpp/runtime/kinematic_world.hpp"
 
 namespace dtpp {
@@ -78,7 +80,7 @@ struct PhysicsSimulatorNode::Impl {
   struct Robot {
     AgentId id = 0;
     Cell cell;  // logical cell s_t of the step being executed (s_{t+1} once it completed)
-    std::string frame;
+    std::string odom_frame, base_frame;
     ros::Publisher observation_pub, odom_pub;
   };
 
@@ -88,8 +90,9 @@ struct PhysicsSimulatorNode::Impl {
   std::unique_ptr<PhysicsBridge> physics;
   std::map<AgentId, Robot> robots;
   std::vector<ros::Subscriber> command_subs;
-  ros::Publisher clock_pub, contact_pub, summary_pub;
+  ros::Publisher clock_pub, contact_pub, summary_pub, grid_pub;
   tf2_ros::TransformBroadcaster tf;
+  tf2_ros::StaticTransformBroadcaster static_tf;
 
   // Parameters.
   bool sim_time = false;
@@ -142,21 +145,30 @@ struct PhysicsSimulatorNode::Impl {
     } catch (const std::invalid_argument& e) {
       p.fail("physics_dt", std::to_string(pw.dt), e.what());
     }
+    const std::string prefix = ros_names::framePrefix();
+    std::vector<geometry_msgs::TransformStamped> map_to_odom;
     for (const AgentSpec& a : scenario.agents) {
+      using namespace ros_names;
       Robot r;
       r.id = a.id;
       r.cell = a.start;
-      r.frame = "robot_" + std::to_string(a.id) + "/base_link";
-      const std::string ns = "/robot_" + std::to_string(a.id);
-      r.observation_pub = nh.advertise<dtpp::Observation>(ns + "/observation", 50, true);
+      r.odom_frame = odomFrame(prefix, a.id);
+      r.base_frame = baseFrame(prefix, a.id);
+      r.observation_pub =
+          nh.advertise<dtpp::Observation>(robotTopic(a.id, kObservationLeaf), 50, true);
       // Latched: with the clock held, a late subscriber still gets the current pose.
-      r.odom_pub = nh.advertise<nav_msgs::Odometry>(ns + "/odom", 50, true);
+      r.odom_pub = nh.advertise<nav_msgs::Odometry>(robotTopic(a.id, kOdomLeaf), 50, true);
       robots[a.id] = r;
-      command_subs.push_back(nh.subscribe(ns + "/command", 50, &Impl::onCommand, this));
+      command_subs.push_back(
+          nh.subscribe(robotTopic(a.id, kCommandLeaf), 50, &Impl::onCommand, this));
+      map_to_odom.push_back(ros_conv::mapToOdom(r.odom_frame));
     }
-    if (sim_time) clock_pub = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
-    contact_pub = nh.advertise<dtpp::Contact>("/dtpp/contacts", 1000);
-    summary_pub = nh.advertise<dtpp::ContactSummary>("/dtpp/contact_summary", 10, true);
+    static_tf.sendTransform(map_to_odom);
+    if (sim_time) clock_pub = nh.advertise<rosgraph_msgs::Clock>(ros_names::kClockTopic, 10);
+    contact_pub = nh.advertise<dtpp::Contact>(ros_names::kContactsTopic, 1000);
+    summary_pub = nh.advertise<dtpp::ContactSummary>(ros_names::kContactSummaryTopic, 10, true);
+    grid_pub = nh.advertise<nav_msgs::OccupancyGrid>(ros_names::kGridTopic, 1, true);
+    grid_pub.publish(ros_conv::occupancyGrid(scenario.world, cell_size));
     ROS_INFO("simulator_node: %s, %zu robots, cell %.3f m, physics dt %.4f s, %s",
              scenario.name.c_str(), robots.size(), cell_size, pw.dt,
              sim_time ? (pause_while_planning ? "sim time, clock held while planning"
@@ -235,7 +247,7 @@ struct PhysicsSimulatorNode::Impl {
       const auto arrival = world->arrival(id, executed);
       dtpp::Observation m;
       m.header.stamp = now;
-      m.header.frame_id = "map";
+      m.header.frame_id = ros_names::kMapFrame;
       m.robot_id = id;
       m.step = executed;
       m.cell = ros_conv::toMsg(arrival->cell);
@@ -261,7 +273,7 @@ struct PhysicsSimulatorNode::Impl {
     for (const PhysicsContact& c : onsets) {
       dtpp::Contact m;
       m.header.stamp = stamp();
-      m.header.frame_id = "map";
+      m.header.frame_id = ros_names::kMapFrame;
       m.kind = toMsgKind(c.kind);
       m.robot_a = c.robot_a;
       m.robot_b = c.robot_b;
@@ -292,8 +304,8 @@ struct PhysicsSimulatorNode::Impl {
       const PhysicsPose s = physics->pose(id);
       nav_msgs::Odometry odom;
       odom.header.stamp = now;
-      odom.header.frame_id = "map";
-      odom.child_frame_id = r.frame;
+      odom.header.frame_id = r.odom_frame;
+      odom.child_frame_id = r.base_frame;
       odom.pose.pose.position.x = s.position.x();
       odom.pose.pose.position.y = s.position.y();
       odom.pose.pose.position.z = s.position.z();
@@ -310,7 +322,7 @@ struct PhysicsSimulatorNode::Impl {
       r.odom_pub.publish(odom);
       geometry_msgs::TransformStamped t;
       t.header = odom.header;
-      t.child_frame_id = r.frame;
+      t.child_frame_id = r.base_frame;
       t.transform.translation.x = s.position.x();
       t.transform.translation.y = s.position.y();
       t.transform.translation.z = s.position.z();
@@ -330,7 +342,7 @@ struct PhysicsSimulatorNode::Impl {
   dtpp::ContactSummary summary() const {
     dtpp::ContactSummary m;
     m.header.stamp = stamp();
-    m.header.frame_id = "map";
+    m.header.frame_id = ros_names::kMapFrame;
     m.robot_robot =
         static_cast<std::uint32_t>(physics->contactOnsetCount(PhysicsContactKind::kRobotRobot));
     m.robot_obstacle =

@@ -22,6 +22,7 @@
 #include "dtpp/core/task_synthesis.hpp"
 #include "dtpp/ros/conversions.hpp"
 #include "dtpp/ros/param_loader.hpp"
+#include "dtpp/ros/ros_names.hpp"
 #include "dtpp/ros/ros_robot_link.hpp"
 #include "dtpp/ros/scene_markers.hpp"
 #include "dtpp/runtime/planner_runtime.hpp"
@@ -137,7 +138,7 @@ struct PlannerNode::Impl {
   std::unique_ptr<RosRobotLink> link;
   std::unique_ptr<PlannerRuntime> rt;
   std::unique_ptr<HeartbeatThread> heartbeats;
-  ros::Publisher steps_pub, status_pub;
+  ros::Publisher steps_pub, status_pub, belief_pub;
   bool markers = true;
   bool world_markers = false;
   ros::Publisher markers_pub;
@@ -217,21 +218,25 @@ struct PlannerNode::Impl {
     lcm.url = p.get<std::string>("lcm_url", lcm.url);
     transport = std::make_unique<LcmTransport>(cfg, lcm);
     link = std::make_unique<RosRobotLink>(nh, robot_id, scenario.cell_size);
-    steps_pub = nh.advertise<dtpp::StepRecord>("/dtpp/steps", 100, true);
-    status_pub = nh.advertise<std_msgs::String>("/dtpp/planner_status", 100, true);
+    steps_pub = nh.advertise<dtpp::StepRecord>(ros_names::kStepsTopic, 100, true);
+    status_pub = nh.advertise<std_msgs::String>(ros_names::kStatusTopic, 100, true);
     // Latched: rviz or snapshot_node started later get this planner's current picture.
     if (markers)
-      markers_pub = nh.advertise<visualization_msgs::MarkerArray>("/dtpp/markers", 10, true);
+      markers_pub =
+          nh.advertise<visualization_msgs::MarkerArray>(ros_names::kMarkersTopic, 10, true);
+    // The team belief as an occupancy grid (latched), from the planner that shows the world.
+    if (world_markers)
+      belief_pub = nh.advertise<nav_msgs::OccupancyGrid>(ros_names::kBeliefTopic, 1, true);
 
-    const std::string ns = "/robot_" + std::to_string(robot_id);
-    odom_sub = nh.subscribe(ns + "/odom", 5, &Impl::onOdom, this);
+    odom_sub = nh.subscribe(ros_names::robotTopic(robot_id, ros_names::kOdomLeaf), 5,
+                            &Impl::onOdom, this);
     runtime.current_cell = [this] {
       std::lock_guard<std::mutex> lock(odom_mutex);
       return odom_cell;
     };
     rt = std::make_unique<PlannerRuntime>(scenario, *planning, *execution, *library, robot_id,
                                           *transport, *link, options, runtime);
-    if (runtime.external_tasks) task_sub = nh.subscribe("/dtpp/tasks", 1000, &Impl::onTask, this);
+    if (runtime.external_tasks) task_sub = nh.subscribe(ros_names::kTasksTopic, 1000, &Impl::onTask, this);
     if (heartbeat_thread) {
       LcmTransportOptions hb = lcm;
       hb.self_test_timeout_ms = 0;  // the main transport has tested the loopback already
@@ -320,7 +325,7 @@ struct PlannerNode::Impl {
         beliefMarginals(rt->state().belief(), scenario.world.numUncertain());
     dtpp::StepRecord m;
     m.header.stamp = ros::Time::now();
-    m.header.frame_id = "map";
+    m.header.frame_id = ros_names::kMapFrame;
     m.robot_id = r.robot;
     m.step = r.t;
     m.cell = ros_conv::toMsg(r.cell);
@@ -332,6 +337,11 @@ struct PlannerNode::Impl {
     m.digests_agree = r.digests_agree;
     m.step_seconds = r.step_seconds;
     steps_pub.publish(m);
+    if (belief_pub) {
+      nav_msgs::OccupancyGrid g = ros_conv::occupancyGrid(scenario.world, scenario.cell_size, belief);
+      g.header.stamp = m.header.stamp;
+      belief_pub.publish(g);
+    }
     if (markers) {
       try {
         publishMarkers(r, belief, m.header.stamp);

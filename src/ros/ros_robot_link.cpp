@@ -1,15 +1,17 @@
 #include "dtpp/ros/ros_robot_link.hpp"
 
 #include "dtpp/ros/conversions.hpp"
+#include "dtpp/ros/ros_names.hpp"
 
 namespace dtpp {
 
 RosRobotLink::RosRobotLink(ros::NodeHandle& nh, AgentId id, double cell_size)
     : id_(id), cell_size_(cell_size) {
-  const std::string ns = "/robot_" + std::to_string(id);
+  using namespace ros_names;
   // Latched: a simulator that starts after the planner still gets the current command.
-  command_pub_ = nh.advertise<dtpp::RobotCommand>(ns + "/command", 10, true);
-  observation_sub_ = nh.subscribe(ns + "/observation", 50, &RosRobotLink::onObservation, this);
+  command_pub_ = nh.advertise<dtpp::RobotCommand>(robotTopic(id, kCommandLeaf), 10, true);
+  observation_sub_ =
+      nh.subscribe(robotTopic(id, kObservationLeaf), 50, &RosRobotLink::onObservation, this);
 }
 
 void RosRobotLink::command(Time t, const Cell& from, ActionId action, const Cell& target) {

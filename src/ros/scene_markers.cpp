@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "dtpp/core/error.hpp"
+#include "dtpp/ros/ros_names.hpp"
 
 namespace dtpp {
 namespace {
@@ -70,7 +71,7 @@ std::optional<SceneMarker> truthMarker(const GridWorld& w, double cs, const Scen
 
 SceneLayer layerOfNamespace(const std::string& ns) {
   if (startsWith(ns, "robot_") || startsWith(ns, "commitment") || ns == "next_cells" ||
-      ns == "next_moves")
+      ns == "next_moves" || ns == kLegendNs)
     return SceneLayer::kRobots;
   if (startsWith(ns, "goal")) return SceneLayer::kTasks;
   return SceneLayer::kWorld;
@@ -95,7 +96,11 @@ std::vector<SceneMarker> sceneLayerMarkers(const GridSceneState& st,
     out.push_back(m);
     if (m.ns == "robot_footprints") {
       auto it = robots.find(m.id);
-      if (it != robots.end()) out.back().text = robotLegendLabel(*it->second);
+      if (it == robots.end()) continue;
+      SceneMarker label = textMarker(m.id, m.position, 0.15 * st.cell_size,
+                                     robotLegendLabel(*it->second), m.color.withAlpha(1.0f));
+      label.ns = kLegendNs;
+      out.push_back(label);
     }
   }
   if (!layers.count(SceneLayer::kWorld)) return out;
@@ -190,7 +195,7 @@ std::vector<TaskView> taskViews(const std::map<TaskId, ActiveTask>& tasks, Time 
 
 visualization_msgs::Marker toMarkerMsg(const SceneMarker& m, const ros::Time& stamp) {
   visualization_msgs::Marker msg;
-  msg.header.frame_id = "map";
+  msg.header.frame_id = ros_names::kMapFrame;
   msg.header.stamp = stamp;
   msg.ns = m.ns;
   msg.id = m.id;
@@ -264,7 +269,7 @@ visualization_msgs::MarkerArray MarkerLayer::update(const std::vector<SceneMarke
   for (const auto& key : shown_) {
     if (now.count(key)) continue;
     visualization_msgs::Marker del;
-    del.header.frame_id = "map";
+    del.header.frame_id = ros_names::kMapFrame;
     del.header.stamp = stamp;
     del.ns = key.first;
     del.id = key.second;

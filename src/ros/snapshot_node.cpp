@@ -7,6 +7,7 @@
 
 #include "dtpp/core/error.hpp"
 #include "dtpp/ros/param_loader.hpp"
+#include "dtpp/ros/ros_names.hpp"
 #include "dtpp/ros/scene_markers.hpp"
 
 namespace dtpp {
@@ -33,7 +34,7 @@ int nextFreeIndex(const std::string& dir, const std::string& prefix) {
 
 SnapshotNode::SnapshotNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : tf_listener_(tf_buffer_) {
   const ParamLoader p(pnh);
-  fixed_frame_ = p.get<std::string>("fixed_frame", "map");
+  fixed_frame_ = p.get<std::string>("fixed_frame", ros_names::kMapFrame);
   output_dir_ = p.get<std::string>("output_dir", "dtpp_snapshots");
   prefix_ = p.get<std::string>("prefix", "snapshot");
   if (prefix_.empty() || prefix_.find('/') != std::string::npos ||
@@ -84,7 +85,7 @@ SnapshotNode::SnapshotNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) : tf_liste
   next_index_ = nextFreeIndex(output_dir_, prefix_);
 
   renderer_ = std::make_unique<OffscreenRenderer>(ro);
-  markers_sub_ = nh.subscribe("/dtpp/markers", 20, &SnapshotNode::onMarkers, this);
+  markers_sub_ = nh.subscribe(ros_names::kMarkersTopic, 20, &SnapshotNode::onMarkers, this);
   snap_srv_ = pnh.advertiseService("snap", &SnapshotNode::onSnap, this);
   if (period > 0.0) timer_ = nh.createTimer(ros::Duration(period), &SnapshotNode::onTimer, this);
   ROS_INFO("snapshot_node: %dx%d, %s, writing %s/%s_NNNN.png from %04d%s", ro.width, ro.height,

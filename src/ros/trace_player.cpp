@@ -4,6 +4,7 @@
 #include "dtpp/core/scenario.hpp"
 #include "dtpp/render/trace_scene.hpp"
 #include "dtpp/ros/param_loader.hpp"
+#include "dtpp/ros/ros_names.hpp"
 
 namespace dtpp {
 
@@ -45,7 +46,7 @@ TracePlayer::TracePlayer(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
 
   // Latched: rviz or snapshot_node started later still get the current frame (complete, see
   // MarkerLayer).
-  pub_ = nh.advertise<visualization_msgs::MarkerArray>("/dtpp/markers", 1, true);
+  pub_ = nh.advertise<visualization_msgs::MarkerArray>(ros_names::kMarkersTopic, 1, true);
   timer_ = nh.createWallTimer(ros::WallDuration(1.0 / rate), &TracePlayer::onTimer, this);
   ROS_INFO("trace_player: %zu steps (t = %d..%d) of %s at %.3g Hz%s", steps_.size(), steps_.front(),
            steps_.back(), trace_path.c_str(), rate, loop_ ? ", looping" : "");

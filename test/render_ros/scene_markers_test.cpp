@@ -79,11 +79,14 @@ TEST(SceneMarkers, MessageRoundTripIsExact) {
   EXPECT_FALSE(fromMarkerMsg(bad));
 }
 
-TEST(SceneMarkers, FootprintsCarryTheLegendLabels) {
+TEST(SceneMarkers, LegendLabelsAreTextMarkers) {
   const GridSceneState st = traceState(2);  // robot 1 committed to task 7, robot 2 idle
   std::map<int, std::string> labels;
-  for (const SceneMarker& m : sceneLayerMarkers(st, {SceneLayer::kRobots}))
-    if (m.ns == "robot_footprints") labels[m.id] = m.text;
+  for (const SceneMarker& m : sceneLayerMarkers(st, {SceneLayer::kRobots})) {
+    // rviz warns "Non-empty text is ignored" for text on any other marker type.
+    if (!m.text.empty()) EXPECT_EQ(m.type, MarkerType::kTextViewFacing) << m.ns << "/" << m.id;
+    if (m.ns == kLegendNs) labels[m.id] = m.text;
+  }
   EXPECT_EQ(labels[1], "R1 segway \u2192 task 7");
   EXPECT_EQ(labels[2], "R2 turtlebot \u00b7 idle");
 }

@@ -1,13 +1,19 @@
 #pragma once
 // kinematic_simulator_node: serves the robot and world interface (README, "ROS interface") from a
-// KinematicWorld: commands in; observations, odometry and tf2 out. Robots jump to their cells.
+// KinematicWorld: commands in; observations, odometry and tf2 out. Robots jump to their cells;
+// the odometry's twist is the average velocity of the last executed move (one cell in
+// ~step_duration seconds, zero after standing still), in base_link (whose axes are map's).
 
 #include <dtpp/RobotCommand.h>
 #include <ros/ros.h>
+#include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 
+#include <Eigen/Core>
 #include <map>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "dtpp/ros/scene_markers.hpp"
 #include "dtpp/runtime/kinematic_world.hpp"
@@ -29,8 +35,15 @@ class KinematicSimulatorNode {
   Scenario scenario_;
   std::unique_ptr<KinematicWorld> world_;
   std::map<AgentId, ros::Publisher> observation_pub_, odom_pub_;
+  std::map<AgentId, Cell> cells_;  // where each robot stands now
+  std::map<AgentId, double> axle_height_;
+  std::map<AgentId, Eigen::Vector2d> velocity_;  // of the last executed move [m/s], map axes
   std::vector<ros::Subscriber> command_subs_;
   tf2_ros::TransformBroadcaster tf_;
+  tf2_ros::StaticTransformBroadcaster static_tf_;
+  ros::Publisher grid_pub_;
+  std::string frame_prefix_;
+  double step_duration_ = 1.0;
   ros::Timer pose_timer_, timeout_timer_;
   double step_timeout_ = 0.0;
   ros::WallTime first_command_;

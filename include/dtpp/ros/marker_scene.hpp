@@ -3,7 +3,7 @@
 // would show (latest marker per (ns, id), DELETE, DELETEALL, lifetimes) and assembles the
 // renderer's Scene from it, with the overlays rviz shows in panels rebuilt from the markers:
 // title and subtitle from the `scene_info` texts, the ground grid and framing from the world's
-// floor tiles and obstacles, the legend from the namespaces present and the robots' footprint
+// floor tiles and obstacles, the legend from the namespaces present and the robots' `legend`
 // labels. Units: metres, map frame; time in ROS time.
 
 #include <ros/time.h>

@@ -1,5 +1,6 @@
 #pragma once
-// RobotLink over ROS: publishes /robot_<i>/command, receives /robot_<i>/observation.
+// RobotLink over ROS: publishes robot_<i>/command, receives robot_<i>/observation (relative
+// names, ros_names.hpp).
 
 #include <dtpp/Observation.h>
 #include <ros/ros.h>

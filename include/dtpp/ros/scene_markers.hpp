@@ -33,19 +33,23 @@ namespace dtpp {
 /// Namespace of the title marker: id 0 carries the title ("t = 3"), id 1 the scenario name.
 /// rviz shows them as text north of the grid; snapshot_node turns them into its title overlay.
 inline constexpr const char* kSceneInfoNs = "scene_info";
+/// Namespace of the robots' legend labels ("R1 segway -> task 3"): one TEXT_VIEW_FACING marker
+/// per robot (id = robot id) at the robot's centre. The shipped rviz config hides the namespace
+/// (the robot_ids texts already name the robots); snapshot_node builds its legend from it.
+inline constexpr const char* kLegendNs = "legend";
 /// Namespace of the true state of the uncertain cells (a red cross on every truly blocked one).
 inline constexpr const char* kTruthNs = "truth";
 
 enum class SceneLayer { kWorld, kTasks, kRobots };
 
-/// Which layer a namespace belongs to (robot_<id> parts, robot ids, footprints, commitments and
-/// next cells are robots; goal_* are tasks; everything else is world).
+/// Which layer a namespace belongs to (robot_<id> parts, robot ids, footprints, legend labels,
+/// commitments and next cells are robots; goal_* are tasks; everything else is world).
 SceneLayer layerOfNamespace(const std::string& ns);
 
 /// The markers of `layers` for a scene state: buildGridScene's markers filtered by layer, plus
 /// the scene_info title (world layer), the truth crosses (world layer, when `true_blocked` has
-/// one value per uncertain cell) and, on every robot_footprints marker, the robot's legend label
-/// in the `text` field (rviz ignores text on cylinders; snapshot_node builds its legend from it).
+/// one value per uncertain cell) and, per robot, its legend label as a `legend` text marker (never
+/// text on a non-text marker: rviz warns "Non-empty text is ignored").
 /// Throws InputError (source "scene", field "belief") like buildGridScene, and (field
 /// "true_blocked") for a true state of the wrong size.
 std::vector<SceneMarker> sceneLayerMarkers(const GridSceneState& state,
