@@ -22,6 +22,7 @@ packages=(
   libgtest-dev googletest python3-matplotlib python3-numpy python3-yaml iproute2 util-linux
   # rviz, robot models, bags; the rviz screenshot test (Xvfb, ImageMagick's import)
   rviz ros-robot-state-publisher liburdf-dev python3-rosbag x11-utils xvfb imagemagick
+  python3-geometry-msgs python3-nav-msgs python3-tf2-ros python3-visualization-msgs
 )
 extra=()
 if [ -f "$(dirname "$0")/extra_packages.txt" ]; then

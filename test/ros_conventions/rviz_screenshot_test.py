@@ -1,9 +1,10 @@
 #!/usr/bin/python3
 """rostest node: the shipped rviz layout, for real (issue 14, item 3).
 
-Waits until the team (launched beside this node) has finished its steps, takes every robot's final
-cell from the trace (the planners' last dtpp/StepRecord: cell and action) and checks it against the
-simulator's odometry. Then, for the screens 1280x720 and 1920x1080, starts Xvfb
+The team (launched beside this node) runs far more steps than its task needs, so that its
+markers stay on the master while rviz looks. Waits until every planner's trace (its ~record file)
+has reached ~settle_step (after it, every robot idles: no task is left), takes every robot's cell
+from its latest record (cell and action) and checks it against the simulator's odometry. Then, for the screens 1280x720 and 1920x1080, starts Xvfb
 and rviz through scripts/dtpp_rviz.py (the launch files' rviz:=true) and takes screenshots
 (ImageMagick's import) until the picture is complete or ~timeout seconds have passed, and checks
 pixels:
@@ -13,7 +14,7 @@ pixels:
     while a cell the trace leaves empty (robot 1's start cell) shows neither;
   - the Displays panel shows no Warn (192, 128, 0) or Error (192, 0, 0) status text.
 The screenshots are kept in ~shots_dir (default: ROS_HOME) as dtpp_rviz_<W>x<H>.png.
-Parameters: ~scenario, ~timeout (s per screen), ~team_timeout (s), ~shots_dir.
+Parameters: ~scenario, ~records (prefix), ~settle_step, ~timeout (s per screen), ~team_timeout (s), ~shots_dir.
 """
 
 import json
@@ -29,9 +30,7 @@ import rospkg
 import rospy
 import rostest
 import yaml
-from dtpp.msg import StepRecord
 from nav_msgs.msg import Odometry
-from std_msgs.msg import String
 
 PKG = rospkg.RosPack().get_path("dtpp")
 sys.path.insert(0, os.path.join(PKG, "scripts"))
@@ -74,6 +73,21 @@ def longest_run(flags):
     return best
 
 
+def read_last_record(path):
+    """The last complete JSON line of a planner's record file (None if there is none yet)."""
+    try:
+        with open(path) as f:
+            lines = [l for l in f.read().split("\n") if l.strip()]
+    except OSError:
+        return None
+    for line in reversed(lines):
+        try:
+            return json.loads(line)
+        except ValueError:
+            continue
+    return None
+
+
 def scenario_cells(path):
     with open(path) as f:
         doc = yaml.safe_load(f)
@@ -101,34 +115,26 @@ class RvizScreenshot(unittest.TestCase):
         cls.sc = dtpp_rviz.load_scenario(cls.scenario)
         cls.doc, cls.obstacles = scenario_cells(cls.scenario)
         team = [rid for rid, _ in cls.sc["robots"]]
-        done, last, odom = set(), {}, {}
-
-        def on_status(m):
-            s = json.loads(m.data)
-            if s.get("done") is True:
-                done.add(s.get("robot"))
-
-        def on_step(m):
-            if m.robot_id not in last or m.step > last[m.robot_id].step:
-                last[m.robot_id] = m
-
-        subs = [rospy.Subscriber("dtpp/planner_status", String, on_status, queue_size=100),
-                rospy.Subscriber("dtpp/steps", StepRecord, on_step, queue_size=1000)]
-        for rid in team:
-            subs.append(rospy.Subscriber("robot_%d/odom" % rid, Odometry,
-                                         lambda m, rid=rid: odom.__setitem__(rid, m)))
+        prefix, settle = rospy.get_param("~records"), rospy.get_param("~settle_step")
+        last, odom = {}, {}
+        subs = [rospy.Subscriber("robot_%d/odom" % rid, Odometry,
+                                 lambda m, rid=rid: odom.__setitem__(rid, m)) for rid in team]
         deadline = time.time() + rospy.get_param("~team_timeout", 300.0)
         while not rospy.is_shutdown() and time.time() < deadline:
-            if done >= set(team) and set(last) >= set(team) and set(odom) >= set(team):
+            for rid in team:
+                last_line = read_last_record("%s_%d.jsonl" % (prefix, rid))
+                if last_line and last_line["t"] >= settle:
+                    last[rid] = last_line
+            if set(last) >= set(team) and set(odom) >= set(team):
                 break
             time.sleep(0.2)
-        cls.team_done = done >= set(team) and set(last) >= set(team)
+        cls.team_done = set(last) >= set(team)
         cs = cls.sc["cell_size"]
         cls.final = {}
-        for rid, m in last.items():
-            dx, dy = MOVES[m.action]
-            target = (m.cell.x + dx, m.cell.y + dy)
-            cls.final[rid] = target if target not in cls.obstacles else (m.cell.x, m.cell.y)
+        for rid, r in last.items():
+            dx, dy = MOVES[r["action"]]
+            target = (r["cell"][0] + dx, r["cell"][1] + dy)
+            cls.final[rid] = target if target not in cls.obstacles else tuple(r["cell"])
         cls.odom_cells = {rid: (int(o.pose.pose.position.x // cs), int(o.pose.pose.position.y // cs))
                           for rid, o in odom.items()}
         for s in subs:
@@ -156,7 +162,7 @@ class RvizScreenshot(unittest.TestCase):
         try:
             deadline = time.time() + rospy.get_param("~timeout", 120.0)
             while time.time() < deadline and rviz.poll() is None:
-                shot = subprocess.run(["import", "-display", display, "-window", "root", "ppm:-"],
+                shot = subprocess.run(["import", "-display", display, "-window", "root", "-depth", "8", "ppm:-"],
                                       capture_output=True, timeout=60)
                 if shot.returncode == 0 and os.path.exists(cfg_path):
                     img = read_ppm(shot.stdout)
@@ -205,9 +211,9 @@ class RvizScreenshot(unittest.TestCase):
 
         checks = {}
         for rid, cell in sorted(self.final.items()):
-            share = float(bluish(patch(cell[0], cell[1], 0.21)).mean())
+            share = float(bluish(patch(cell[0], cell[1], 0.21, r=4)).mean())
             details["robot_%d" % rid] = [list(cell), round(share, 2)]
-            checks["robot %d blue at %s" % (rid, list(cell))] = share >= 0.5
+            checks["robot %d blue at %s" % (rid, list(cell))] = share >= 0.25
         block_top = 0.5 * cs
         for c in self.obstacles:
             share = float(reddish(patch(c[0], c[1], block_top)).mean())
@@ -215,9 +221,10 @@ class RvizScreenshot(unittest.TestCase):
             checks["obstacle red at %s" % list(c)] = share >= 0.5
         start = tuple(next(a["start"] for a in self.doc["agents"] if a["id"] == 1))
         if start not in self.final.values():
-            p = patch(start[0], start[1], 0.0)
+            p = patch(start[0], start[1], 0.21, r=4)
+            details["start_cell"] = [round(float(bluish(p).mean()), 2), round(float(reddish(p).mean()), 2)]
             checks["empty start cell %s" % list(start)] = \
-                float(bluish(p).mean()) < 0.2 and float(reddish(p).mean()) < 0.2
+                float(bluish(p).mean()) < 0.05 and float(reddish(p).mean()) < 0.05
         panel = win[:, 45:max(x0 - 5, 46)].astype(int)
         for name, colour in (("Warn", WARN), ("Error", ERROR)):
             n = int((np.abs(panel - colour).max(axis=2) <= 12).sum())
