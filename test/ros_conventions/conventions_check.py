@@ -60,7 +60,7 @@ class Conventions(unittest.TestCase):
         for r, row in enumerate(rows):
             for x, c in enumerate(row):
                 y = h - 1 - r
-                data[y * w + x] = 100 if c == "#" else (-1 if c == "u" else 0)
+                data[y * w + x] = 100 if c == "#" else (-1 if c in "uU" else 0)
         return w, h, data
 
     def test_grid_and_belief(self):
