@@ -39,8 +39,9 @@ TEST(SceneMarkers, LayersPartitionTheOfflineScene) {
       all.push_back(m);
     }
   }
-  // Every offline marker exactly once, plus the two scene_info texts (title, scenario name).
-  ASSERT_EQ(all.size(), offline.markers.size() + 2);
+  // Every offline marker exactly once, plus the two scene_info texts (title, scenario name) and
+  // one legend label per robot.
+  ASSERT_EQ(all.size(), offline.markers.size() + 2 + st.robots.size());
   for (const SceneMarker& m : offline.markers) {
     int found = 0;
     for (const SceneMarker& a : all) found += sameMarker(a, m);
