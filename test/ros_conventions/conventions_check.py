@@ -25,7 +25,7 @@ import tf2_ros
 import yaml
 from nav_msgs.msg import OccupancyGrid, Odometry
 
-WHEEL_Y = {"segway": 0.25, "turtlebot": 0.115}  # robot_models.md: half the track
+WHEEL_Y = {"segway": 0.25, "turtlebot": 0.08}  # robot_models.md: half the track
 
 
 class Conventions(unittest.TestCase):

@@ -139,6 +139,13 @@ class RvizScreenshot(unittest.TestCase):
                           for rid, o in odom.items()}
         for s in subs:
             s.unregister()
+        cls.record_files = ["%s_%d.jsonl" % (prefix, rid) for rid in team]
+
+    @classmethod
+    def tearDownClass(cls):
+        for path in cls.record_files:  # the team keeps stepping: its records only grow
+            if os.path.exists(path):
+                os.remove(path)
 
     def test_trace_and_simulator_agree(self):
         self.assertTrue(self.team_done, "the team did not finish its steps in time")

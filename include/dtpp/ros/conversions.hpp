@@ -64,9 +64,10 @@ inline dtpp::RobotCommand makeCommand(int robot, int step, const Cell& from, Act
 }
 
 /// Height of base_link (the axle midpoint) above the floor for a scenario agent kind: the wheel
-/// radius, 0.035 m for "turtlebot" (Kobuki), else 0.195 m (Segway); robot_models.md, urdf/.
+/// radius, 0.033 m for "turtlebot" (TurtleBot3 Burger, as simulated), else 0.195 m (Segway);
+/// robot_models.md, urdf/.
 inline double axleHeight(const std::string& kind) {
-  return kind == "turtlebot" ? 0.035 : 0.195;
+  return kind == "turtlebot" ? 0.033 : 0.195;
 }
 
 /// The identity map -> `odom_frame` (the simulators' odometry does not drift; REP 105).
