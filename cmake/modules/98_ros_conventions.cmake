@@ -1,7 +1,8 @@
 # ROS conventions and rviz (issue 14, items 3 and 4): the rviz launcher and the team supervisor
 # (scripts), the robot models (urdf/), unit tests of the ROS names and occupancy grids, and the
-# rostests of test/ros_conventions: rviz under Xvfb (screenshot pixels) and two teams in two
-# namespaces on one master (each reproduces dtpp_run; frames, odometry, grids, robot models).
+# rostests of test/ros_conventions: rviz under Xvfb (screenshot pixels), two teams in two
+# namespaces on one master (each reproduces dtpp_run; frames, odometry, grids, robot models) and a
+# launch file run to its end (exit_when_done, bag).
 if(NOT TARGET dtpp_ros)
   message(WARNING "98_ros_conventions: needs dtpp_ros from 90_ros.cmake; skipped")
   return()
@@ -17,9 +18,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(${PROJECT_SOURCE_DIR}/test/ros_conventions/rviz_screenshot.test
               DEPENDENCIES planner_node kinematic_simulator_node)
   set(two_teams_deps planner_node kinematic_simulator_node)
-  if(TARGET step_checker)
-    list(APPEND two_teams_deps step_checker)
-  endif()
   add_rostest(${PROJECT_SOURCE_DIR}/test/ros_conventions/two_teams.test
-              DEPENDENCIES ${two_teams_deps})
+              DEPENDENCIES ${two_teams_deps} dtpp_run)
+  add_rostest(${PROJECT_SOURCE_DIR}/test/ros_conventions/launch_finish.test
+              DEPENDENCIES planner_node kinematic_simulator_node)
 endif()

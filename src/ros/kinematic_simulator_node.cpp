@@ -24,8 +24,8 @@ KinematicSimulatorNode::KinematicSimulatorNode(ros::NodeHandle& nh, ros::NodeHan
     observation_pub_[a.id] =
         nh.advertise<dtpp::Observation>(robotTopic(a.id, kObservationLeaf), 50, true);
     odom_pub_[a.id] = nh.advertise<nav_msgs::Odometry>(robotTopic(a.id, kOdomLeaf), 10);
-    command_subs_.push_back(nh.subscribe(robotTopic(a.id, kCommandLeaf), 50,
-                                         &KinematicSimulatorNode::onCommand, this));
+    command_subs_.push_back(
+        nh.subscribe(robotTopic(a.id, kCommandLeaf), 50, &KinematicSimulatorNode::onCommand, this));
     cells_[a.id] = a.start;
     axle_height_[a.id] = ros_conv::axleHeight(a.kind);
     velocity_[a.id] = Eigen::Vector2d::Zero();
@@ -97,7 +97,8 @@ void KinematicSimulatorNode::publishTruth() {
   std::vector<bool> blocked;
   for (int i = 0; i < scenario_.world.numUncertain(); ++i)
     blocked.push_back(envBlocked(world_->trueEnv(), i));
-  markers_pub_.publish(truth_layer_.update(truthLayerMarkers(scenario_, blocked), ros::Time::now()));
+  markers_pub_.publish(
+      truth_layer_.update(truthLayerMarkers(scenario_, blocked), ros::Time::now()));
 }
 
 void KinematicSimulatorNode::publishPoses(const ros::TimerEvent&) {

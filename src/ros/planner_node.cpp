@@ -228,15 +228,16 @@ struct PlannerNode::Impl {
     if (world_markers)
       belief_pub = nh.advertise<nav_msgs::OccupancyGrid>(ros_names::kBeliefTopic, 1, true);
 
-    odom_sub = nh.subscribe(ros_names::robotTopic(robot_id, ros_names::kOdomLeaf), 5,
-                            &Impl::onOdom, this);
+    odom_sub =
+        nh.subscribe(ros_names::robotTopic(robot_id, ros_names::kOdomLeaf), 5, &Impl::onOdom, this);
     runtime.current_cell = [this] {
       std::lock_guard<std::mutex> lock(odom_mutex);
       return odom_cell;
     };
     rt = std::make_unique<PlannerRuntime>(scenario, *planning, *execution, *library, robot_id,
                                           *transport, *link, options, runtime);
-    if (runtime.external_tasks) task_sub = nh.subscribe(ros_names::kTasksTopic, 1000, &Impl::onTask, this);
+    if (runtime.external_tasks)
+      task_sub = nh.subscribe(ros_names::kTasksTopic, 1000, &Impl::onTask, this);
     if (heartbeat_thread) {
       LcmTransportOptions hb = lcm;
       hb.self_test_timeout_ms = 0;  // the main transport has tested the loopback already
@@ -338,7 +339,8 @@ struct PlannerNode::Impl {
     m.step_seconds = r.step_seconds;
     steps_pub.publish(m);
     if (belief_pub) {
-      nav_msgs::OccupancyGrid g = ros_conv::occupancyGrid(scenario.world, scenario.cell_size, belief);
+      nav_msgs::OccupancyGrid g =
+          ros_conv::occupancyGrid(scenario.world, scenario.cell_size, belief);
       g.header.stamp = m.header.stamp;
       belief_pub.publish(g);
     }

@@ -18,10 +18,10 @@ TEST(RosNames, FramePrefixFollowsTheNamespace) {
 }
 
 TEST(RosNames, TopicsAreRelativeExceptClock) {
-  for (const char* t : {ros_names::kStepsTopic, ros_names::kStatusTopic, ros_names::kTasksTopic,
-                        ros_names::kMarkersTopic, ros_names::kContactsTopic,
-                        ros_names::kContactSummaryTopic, ros_names::kGridTopic,
-                        ros_names::kBeliefTopic})
+  for (const char* t :
+       {ros_names::kStepsTopic, ros_names::kStatusTopic, ros_names::kTasksTopic,
+        ros_names::kMarkersTopic, ros_names::kContactsTopic, ros_names::kContactSummaryTopic,
+        ros_names::kGridTopic, ros_names::kBeliefTopic})
     EXPECT_NE(t[0], '/') << t;
   EXPECT_EQ(ros_names::robotTopic(2, ros_names::kOdomLeaf), "robot_2/odom");
   EXPECT_EQ(std::string(ros_names::kClockTopic), "/clock");
@@ -29,8 +29,8 @@ TEST(RosNames, TopicsAreRelativeExceptClock) {
 
 // Brute force over the scenario's grid text: every cell's value from its character.
 TEST(OccupancyGrid, CellsAndBeliefFromTheGrid) {
-  const Scenario sc = loadScenario(std::string(DTPP_SOURCE_DIR) +
-                                   "/scenarios/two_robot_one_task.yaml");
+  const Scenario sc =
+      loadScenario(std::string(DTPP_SOURCE_DIR) + "/scenarios/two_robot_one_task.yaml");
   const std::vector<std::string> rows = {"...u...", "...#...", "...#...", "...#...", "......."};
   for (const bool with_belief : {false, true}) {
     const nav_msgs::OccupancyGrid g = ros_conv::occupancyGrid(
@@ -47,8 +47,7 @@ TEST(OccupancyGrid, CellsAndBeliefFromTheGrid) {
         EXPECT_EQ(g.data[y * 7 + x], expected) << x << "," << y;
       }
   }
-  EXPECT_THROW(ros_conv::occupancyGrid(sc.world, sc.cell_size, {0.1, 0.2}),
-               std::invalid_argument);
+  EXPECT_THROW(ros_conv::occupancyGrid(sc.world, sc.cell_size, {0.1, 0.2}), std::invalid_argument);
 }
 
 }  // namespace
