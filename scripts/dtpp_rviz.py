@@ -139,6 +139,8 @@ def build_config(template, sc, ns, window, view, robot_models):
             if robot_models:  # the URDF models replace the marker shapes (footprints stay)
                 for rid, _ in sc["robots"]:
                     d["Namespaces"]["robot_%d" % rid] = False
+        elif d["Class"] == "rviz/RobotModel":  # the template's; replaced below
+            continue
         elif d["Class"] == "rviz/Map":
             d["Topic"] = ns + "/" + d["Topic"].lstrip("/")
         displays.append(d)
