@@ -9,6 +9,7 @@
   <arg name="ns" default="/" doc="namespace of the whole team: its topics, parameters and frame prefix"/>
   <arg name="scenario" default="$(find dtpp)/scenarios/turtlebot_experiment.yaml" doc="scenario YAML (README, 'Scenario format'); robot_models assumes robots 1 and 2 (turtlebot)"/>
   <arg name="physics" default="true" doc="true: simulator_node (ODE bodies, Segway MPC, turtlebot PID); false: kinematic_simulator_node (robots jump to their cells)"/>
+  <arg name="step_period" default="0" doc="kinematic only: wall seconds at least between two steps (0: as fast as the planners decide), to watch a run in rviz"/>
   <arg name="sim_time" default="false" doc="physics only: /use_sim_time, the simulator publishes /clock and runs as fast as the CPU allows"/>
   <arg name="rviz" default="false" doc="start rviz with rviz/dtpp.rviz fitted to the scenario (scripts/dtpp_rviz.py)"/>
   <arg name="robot_models" default="true" doc="URDF models (urdf/) published by one robot_state_publisher per robot, shown in rviz"/>
@@ -38,6 +39,7 @@
     </node>
     <node unless="$(arg physics)" pkg="dtpp" type="kinematic_simulator_node" name="simulator" output="screen">
       <param name="scenario" value="$(arg scenario)"/> <param name="seed" value="$(arg seed)"/>
+      <param name="step_period" value="$(arg step_period)"/>
     </node>
 
     <!-- planners: one per robot -->

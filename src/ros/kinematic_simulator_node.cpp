@@ -16,6 +16,8 @@ KinematicSimulatorNode::KinematicSimulatorNode(ros::NodeHandle& nh, ros::NodeHan
   const int seed = p.get<int>("seed", 1);
   step_timeout_ = p.getInRange("step_timeout", 0.0, 0.0, 3600.0);
   step_duration_ = p.getInRange("step_duration", 1.0, 1e-3, 3600.0);
+  step_period_ = p.getInRange("step_period", 0.0, 0.0, 3600.0);
+  nh_ = nh;
   frame_prefix_ = ros_names::framePrefix();
   world_ = std::make_unique<KinematicWorld>(scenario_, static_cast<std::uint64_t>(seed));
   std::vector<geometry_msgs::TransformStamped> map_to_odom;
@@ -55,7 +57,21 @@ void KinematicSimulatorNode::onCommand(const dtpp::RobotCommand::ConstPtr& msg) 
     first_command_ = ros::WallTime::now();
   }
   world_->submit(msg->robot_id, msg->step, a);
-  if (world_->step() != before) publishStep(before);
+  if (world_->step() != before) completeStep(before);
+}
+
+// ~step_period: the observations of a step go out no sooner than step_period after the previous
+// step's (so that a kinematic run can be watched in rviz).
+void KinematicSimulatorNode::completeStep(Time completed) {
+  waiting_ = false;
+  const double wait = step_period_ - (ros::WallTime::now() - last_step_).toSec();
+  if (wait <= 0.0) {
+    publishStep(completed);
+    return;
+  }
+  delay_timer_ = nh_.createWallTimer(
+      ros::WallDuration(wait),
+      [this, completed](const ros::WallTimerEvent&) { publishStep(completed); }, true);
 }
 
 // A robot silent for step_timeout: complete the step with it standing still.
@@ -64,11 +80,11 @@ void KinematicSimulatorNode::checkTimeout(const ros::TimerEvent&) {
   const Time before = world_->step();
   ROS_WARN("kinematic simulator: step %d timed out, missing robots stay in place", before);
   world_->forceStep();
-  publishStep(before);
+  completeStep(before);
 }
 
 void KinematicSimulatorNode::publishStep(Time completed) {
-  waiting_ = false;
+  last_step_ = ros::WallTime::now();
   for (const AgentSpec& a : scenario_.agents) {
     const auto arrival = world_->arrival(a.id, completed);
     if (!arrival) continue;

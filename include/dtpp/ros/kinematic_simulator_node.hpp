@@ -27,6 +27,7 @@ class KinematicSimulatorNode {
 
  private:
   void onCommand(const dtpp::RobotCommand::ConstPtr& msg);
+  void completeStep(Time completed);
   void publishStep(Time completed);
   void publishPoses(const ros::TimerEvent&);
   void checkTimeout(const ros::TimerEvent&);
@@ -44,6 +45,10 @@ class KinematicSimulatorNode {
   ros::Publisher grid_pub_;
   std::string frame_prefix_;
   double step_duration_ = 1.0;
+  double step_period_ = 0.0;  // wall s between steps' observations; 0 = none
+  ros::WallTime last_step_;
+  ros::WallTimer delay_timer_;
+  ros::NodeHandle nh_;
   ros::Timer pose_timer_, timeout_timer_;
   double step_timeout_ = 0.0;
   ros::WallTime first_command_;
