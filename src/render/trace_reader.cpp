@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "dtpp/core/error.hpp"
+#include "dtpp/core/input_limits.hpp"
+#include "dtpp/core/json_input.hpp"
 
 namespace dtpp {
 namespace {
@@ -19,7 +21,7 @@ class LineReader {
 
   [[noreturn]] void fail(const std::string& field, const json& value,
                          const std::string& what) const {
-    throw InputError(where_, field, value.is_null() ? "null" : value.dump(), what);
+    throw InputError(where_, field, value.is_null() ? "null" : jsonValueText(value), what);
   }
   const json& require(const json& obj, const std::string& key, const std::string& path) const {
     if (!obj.is_object()) fail(path, obj, "must be a JSON object");
@@ -33,6 +35,8 @@ class LineReader {
   }
   int asInt(const json& v, const std::string& field) const {
     if (!v.is_number_integer()) fail(field, v, "must be an integer");
+    if (v.is_number_unsigned() && v.get<unsigned long long>() > 1000000000ULL)
+      fail(field, v, "is out of range");  // get<long long> would wrap 2^64 - 1 to -1
     const auto x = v.get<long long>();
     if (x < -1000000000LL || x > 1000000000LL) fail(field, v, "is out of range");
     return static_cast<int>(x);
@@ -189,13 +193,8 @@ Trace parseTrace(const std::string& jsonl, const std::string& source_name) {
     ++number;
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     const LineReader r(source_name, number);
-    json j;
-    try {
-      j = json::parse(line);
-    } catch (const json::parse_error& e) {
-      throw InputError(source_name + ":" + std::to_string(number), "(line)", line.substr(0, 60),
-                       std::string("not valid JSON: ") + e.what());
-    }
+    // Nesting bounded while parsing (a belief nested 200000 deep must not recurse anywhere).
+    const json j = parseJsonBounded(line, source_name + ":" + std::to_string(number));
     TraceRecord rec = parseRecord(j, r, number);
     if (!trace.records.empty() && rec.t <= trace.records.back().t)
       r.fail("t", j["t"],
@@ -209,11 +208,7 @@ Trace parseTrace(const std::string& jsonl, const std::string& source_name) {
 }
 
 Trace loadTrace(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "(file)", path, "cannot open the trace file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseTrace(text.str(), path);
+  return parseTrace(readInputFile(path, limits::kTraceFileBytes, "trace"), path);
 }
 
 }  // namespace dtpp

@@ -16,6 +16,7 @@
 #include "dtpp/core/allocation/greedy_solver.hpp"
 #include "dtpp/core/allocation/max_sum_solver.hpp"
 #include "dtpp/core/error.hpp"
+#include "tool_main.hpp"
 
 namespace {
 
@@ -80,10 +81,11 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("--dual-bound", dual_bound,
                "Also report the Lagrangian upper bound on the optimum (any solver)");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto status = dtpp::tool::parseCommandLine(app, argc, argv, "dtpp_allocate"))
+    return *status;
   max_sum.anytime = !no_anytime;
 
-  try {
+  return dtpp::tool::runGuarded("dtpp_allocate", [&] {
     const dtpp::AllocationProblem original = dtpp::loadAllocationInstance(instance_path);
     dtpp::PruningStats pruned;
     const dtpp::AllocationProblem problem = dtpp::pruneCandidates(original, pruning, &pruned);
@@ -118,12 +120,6 @@ int main(int argc, char** argv) {
       printText(problem, result, solver, pruned);
       if (dual) std::printf("dual bound: %.6f\n", *dual);
     }
-  } catch (const dtpp::InputError& e) {
-    std::fprintf(stderr, "dtpp_allocate: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "dtpp_allocate: error: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

@@ -7,7 +7,9 @@
 #include <nlohmann/json.hpp>
 
 #include "dtpp/core/error.hpp"
+#include "dtpp/core/synthesis_budget.hpp"
 #include "dtpp/core/task_synthesis.hpp"
+#include "tool_main.hpp"
 
 namespace {
 
@@ -46,15 +48,22 @@ int main(int argc, char** argv) {
   std::string scenario_path;
   int task_id = -1;
   bool json = false;
+  std::uint64_t max_memory_mib = 4096;
   app.add_option("--scenario", scenario_path, "scenario YAML file")->required();
   app.add_option("--task", task_id, "only this task id");
   app.add_flag("--json", json, "print JSON instead of a table");
-  CLI11_PARSE(app, argc, argv);
-  try {
+  app.add_option("--max-memory", max_memory_mib,
+                 "MiB one policy synthesis may need (estimated before it starts)")
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 30))
+      ->capture_default_str();
+  if (const auto status = dtpp::tool::parseCommandLine(app, argc, argv, "dtpp_policy"))
+    return *status;
+  return dtpp::tool::runGuarded("dtpp_policy", [&] {
     const dtpp::Scenario sc = dtpp::loadScenario(scenario_path);
     if (task_id >= 0 && !sc.task(task_id))
       throw dtpp::InputError(scenario_path, "--task", std::to_string(task_id),
                              "the scenario has no task with this id");
+    dtpp::checkSynthesisBudget(sc, max_memory_mib << 20, "--max-memory");
     const std::vector<Row> rows = evaluate(sc, task_id);
     if (json) {
       nlohmann::json out = {{"values", nlohmann::json::array()}};
@@ -72,12 +81,6 @@ int main(int argc, char** argv) {
                   << r.cell.y << "]" << std::setw(20) << std::fixed << std::setprecision(6)
                   << r.reach << std::setw(15) << r.cost << "\n";
     }
-  } catch (const dtpp::InputError& e) {
-    std::cerr << "dtpp_policy: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "dtpp_policy: error: " << e.what() << "\n";
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

@@ -5,7 +5,47 @@
 #include <iostream>
 
 #include "dtpp/core/error.hpp"
+#include "dtpp/core/scenario.hpp"
 #include "dtpp/render/render_job.hpp"
+#include "tool_main.hpp"
+
+namespace {
+
+// Documented limits (README, "dtpp_render"): checked before the OSMesa buffer, the frames or the
+// scene are allocated.
+constexpr std::int64_t kMaxBufferPixels = std::int64_t{64} << 20;  // (width*ss) x (height*ss)
+constexpr std::int64_t kMaxSheetPixels = std::int64_t{64} << 20;   // frames x width x height
+constexpr std::int64_t kMaxGridCells = 250000;                     // cells drawn per frame
+
+void checkRenderSizes(const dtpp::RenderJob& job) {
+  const dtpp::RenderOptions& r = job.render;
+  if (r.width < 1 || r.height < 1 || r.supersample < 1 || r.supersample > 4)
+    return;  // the renderer names the bad option
+  const std::int64_t ss = r.supersample;
+  const std::int64_t buffer = std::int64_t{r.width} * r.height * ss * ss;
+  if (buffer > kMaxBufferPixels)
+    throw dtpp::InputError(
+        "command line", "--width x --height x --supersample^2",
+        std::to_string(r.width) + "x" + std::to_string(r.height) + " x" + std::to_string(ss),
+        "needs a " + std::to_string(buffer) + "-pixel buffer, more than the limit of " +
+            std::to_string(kMaxBufferPixels) + " (lower --supersample or the size)");
+  const std::int64_t frames = job.mode == dtpp::RenderMode::kSheet ? job.steps.size() : 1;
+  if (frames * r.width * r.height > kMaxSheetPixels)
+    throw dtpp::InputError("command line", "--sheet", std::to_string(frames) + " frames",
+                           "a sheet of " + std::to_string(frames) + " frames of " +
+                               std::to_string(r.width) + "x" + std::to_string(r.height) +
+                               " is larger than the limit of " + std::to_string(kMaxSheetPixels) +
+                               " pixels (lower --width/--height or use --range)");
+  const dtpp::Scenario sc = dtpp::loadScenario(job.scenario_path);
+  const std::int64_t cells = std::int64_t{sc.world.width()} * sc.world.height();
+  if (cells > kMaxGridCells)
+    throw dtpp::InputError(
+        job.scenario_path, "grid",
+        std::to_string(sc.world.width()) + "x" + std::to_string(sc.world.height()),
+        "dtpp_render draws at most " + std::to_string(kMaxGridCells) + " cells per frame");
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -58,9 +98,10 @@ int main(int argc, char** argv) {
   app.add_option("--font", job.render.font_path, "TrueType font")->capture_default_str();
   app.add_option("--bold-font", job.render.bold_font_path, "TrueType font for titles")
       ->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  if (const auto status = dtpp::tool::parseCommandLine(app, argc, argv, "dtpp_render"))
+    return *status;
 
-  try {
+  return dtpp::tool::runGuarded("dtpp_render", [&] {
     job.style.theme = dtpp::parseTheme(theme, "command line", "--theme");
     job.style.legend = job.render.legend = !no_legend;
     job.style.robot_labels = job.style.goal_labels = !no_labels;
@@ -86,14 +127,9 @@ int main(int argc, char** argv) {
         throw dtpp::InputError("command line", "--step", step, "expected one step (use --sheet)");
       job.steps = steps;
     }
+    checkRenderSizes(job);
     const dtpp::RenderJobResult result = dtpp::runRenderJob(job);
     for (const std::string& path : result.written) std::cout << path << "\n";
-  } catch (const dtpp::InputError& e) {
-    std::cerr << "dtpp_render: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "dtpp_render: error: " << e.what() << "\n";
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

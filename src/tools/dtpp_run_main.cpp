@@ -7,7 +7,9 @@
 #include "dtpp/core/error.hpp"
 #include "dtpp/core/loop/trace_io.hpp"
 #include "dtpp/core/scenario_models.hpp"
+#include "dtpp/core/synthesis_budget.hpp"
 #include "dtpp/core/task_synthesis.hpp"
+#include "tool_main.hpp"
 
 namespace {
 
@@ -32,11 +34,18 @@ int main(int argc, char** argv) {
   int steps = -1;
   std::uint64_t seed = 1;
   bool no_local = false, quiet = false;
+  std::uint64_t max_memory_mib = 4096;
   app.add_option("--scenario", scenario_path, "scenario YAML file")->required();
   app.add_option("--steps", steps,
                  "steps to run (default: the last tf, or 100 with a task generator)")
       ->check(CLI::Range(0, 1000000));
-  app.add_option("--seed", seed, "seed of the world (flips, observations) and generated tasks");
+  app.add_option("--seed", seed, "seed of the world (flips, observations) and generated tasks")
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            // CLI11 would read "-1" into the unsigned seed as 2^64 - 1.
+            return v.find('-') == std::string::npos ? std::string() : "must be >= 0";
+          },
+          "UINT64"));
   app.add_option("--trace", trace_path, "write the trace (JSON Lines) to this file");
   app.add_option("--summary", summary_path, "write the summary (JSON) to this file");
   app.add_option("--allocator", allocator, "maxsum, bounded, exact or greedy")
@@ -44,9 +53,14 @@ int main(int argc, char** argv) {
   app.add_flag("--no-local-resolution", no_local,
                "robots follow their policies; collisions possible");
   app.add_flag("--quiet", quiet, "print nothing but errors");
-  CLI11_PARSE(app, argc, argv);
-  try {
+  app.add_option("--max-memory", max_memory_mib,
+                 "MiB one policy synthesis may need (estimated before it starts)")
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 30))
+      ->capture_default_str();
+  if (const auto status = dtpp::tool::parseCommandLine(app, argc, argv, "dtpp_run")) return *status;
+  return dtpp::tool::runGuarded("dtpp_run", [&] {
     const dtpp::Scenario sc = dtpp::loadScenario(scenario_path);
+    dtpp::checkSynthesisBudget(sc, max_memory_mib << 20, "--max-memory");
     const dtpp::ScenarioModels models(sc);
     dtpp::PolicyLibrary library(models.planning, sc.world, dtpp::synthesisOptions(sc.planner));
     dtpp::ClosedLoopOptions options;
@@ -68,12 +82,6 @@ int main(int argc, char** argv) {
                 << summary.total_cost << "  pure reward " << summary.pure_reward << "  collisions "
                 << summary.vertex_collisions << " vertex, " << summary.swap_collisions
                 << " swap  tasks " << summary.tasks_paid << "/" << summary.tasks_seen << " paid\n";
-  } catch (const dtpp::InputError& e) {
-    std::cerr << "dtpp_run: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "dtpp_run: error: " << e.what() << "\n";
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

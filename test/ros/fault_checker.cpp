@@ -25,8 +25,8 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "dtpp/comm/team_channel.hpp"
 #include "checker_wait.hpp"
+#include "dtpp/comm/team_channel.hpp"
 #include "record_check.hpp"
 
 namespace {
@@ -197,8 +197,7 @@ TEST(FaultChecker, TeamSurvivesAgreesAndNeverCollides) {
     // Agreement is asserted above on every planner's status, step by step.
     dtpp::test::OfflineCompareOptions compare;
     compare.check_digests = false;
-    dtpp::test::expectOfflineDecisions(sc, static_cast<std::uint64_t>(seed), steps, recs,
-                                       compare);
+    dtpp::test::expectOfflineDecisions(sc, static_cast<std::uint64_t>(seed), steps, recs, compare);
   }
 }
 

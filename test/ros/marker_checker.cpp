@@ -20,13 +20,13 @@
 #include <optional>
 #include <set>
 
+#include "checker_wait.hpp"
 #include "dtpp/core/loop/closed_loop.hpp"
 #include "dtpp/core/scenario_models.hpp"
 #include "dtpp/core/task_synthesis.hpp"
 #include "dtpp/render/grid_scene.hpp"
 #include "dtpp/ros/marker_scene.hpp"
 #include "dtpp/ros/scene_markers.hpp"
-#include "checker_wait.hpp"
 #include "record_check.hpp"
 
 namespace {
@@ -61,7 +61,7 @@ bool lastMarkersArrived(const dtpp::Scenario& sc, int last) {
     for (const Received& rx : g_markers)
       for (const Marker& m : rx.msg.markers)
         seen = seen || (m.ns == "robot_footprints" && m.action == Marker::ADD && m.id == a.id &&
-                         m.header.stamp == *stamp);
+                        m.header.stamp == *stamp);
     if (!seen) return false;
   }
   return true;

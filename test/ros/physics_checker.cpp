@@ -20,6 +20,7 @@
 #include <cstdio>
 #include <mutex>
 
+#include "checker_wait.hpp"
 #include "record_check.hpp"
 
 namespace {
@@ -95,9 +96,8 @@ class SegwayPhysics : public testing::Test {
   void SetUp() override {
     ASSERT_TRUE(g_complete) << "waited " << g_collect_wall << " s for " << g_steps + 1
                             << " records per robot and " << g_steps
-                            << " completed steps in /dtpp/contact_summary; got "
-                            << g_records.size() << " records, "
-                            << g_live.summary.steps_completed << " steps";
+                            << " completed steps in /dtpp/contact_summary; got " << g_records.size()
+                            << " records, " << g_live.summary.steps_completed << " steps";
   }
 };
 
@@ -156,8 +156,8 @@ TEST_F(SegwayPhysics, SimulationMadeProgress) {
   const std::vector<Completion>& c = g_live.completions;
   ASSERT_FALSE(c.empty()) << "no /dtpp/contact_summary with a completed step arrived";
   for (size_t i = 1; i < c.size(); ++i)
-    EXPECT_GT(c[i].sim, c[i - 1].sim) << "steps " << c[i - 1].steps_completed << ".."
-                                      << c[i].steps_completed;
+    EXPECT_GT(c[i].sim, c[i - 1].sim)
+        << "steps " << c[i - 1].steps_completed << ".." << c[i].steps_completed;
   // The robots moved through the world: some robot's recorded cell changed (the cells are
   // the physics' observations).
   int moves = 0;
@@ -181,8 +181,8 @@ TEST_F(SegwayPhysics, SimulationMadeProgress) {
   std::printf(
       "segway_physics: %d steps, %.2f s simulated, %d cell moves; physics real-time factor "
       "%.2f wall, %.2f CPU (MPC %.0f %% of the physics wall time); checker waited %.1f s wall\n",
-      sum.steps_completed, sum.sim_time, moves, sum.physics_real_time_factor, cpu_factor,
-      mpc_share, g_collect_wall);
+      sum.steps_completed, sum.sim_time, moves, sum.physics_real_time_factor, cpu_factor, mpc_share,
+      g_collect_wall);
 }
 
 }  // namespace

@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 
 #include "dtpp/core/error.hpp"
+#include "dtpp/core/input_limits.hpp"
+#include "dtpp/core/json_input.hpp"
 
 namespace dtpp {
 
@@ -22,7 +24,8 @@ class Reader {
 
   [[noreturn]] void fail(const std::string& field, const json& value,
                          const std::string& what) const {
-    throw InputError(source_, field, value.is_null() ? std::string("missing") : value.dump(), what);
+    throw InputError(source_, field, value.is_null() ? std::string("missing") : jsonValueText(value),
+                     what);
   }
 
   void onlyKeys(const json& object, const std::string& field,
@@ -30,7 +33,7 @@ class Reader {
     for (auto it = object.begin(); it != object.end(); ++it)
       if (!allowed.count(it.key()))
         throw InputError(source_, field.empty() ? it.key() : field + "." + it.key(),
-                         it.value().dump(), "unknown field");
+                         jsonValueText(it.value()), "unknown field");
   }
 
   const json& member(const json& object, const std::string& field, const std::string& key,
@@ -47,6 +50,10 @@ class Reader {
 
   int integer(const json& value, const std::string& field) const {
     if (!value.is_number_integer()) fail(field, value, "must be an integer");
+    // 18446744073709551615 is an unsigned JSON integer: get<int64_t> would read it as -1.
+    if (value.is_number_unsigned() &&
+        value.get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<int>::max()))
+      fail(field, value, "integer out of range");
     const auto v = value.get<std::int64_t>();
     if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
       fail(field, value, "integer out of range");
@@ -60,8 +67,11 @@ class Reader {
     return v;
   }
 
-  const json& array(const json& value, const std::string& field) const {
+  const json& array(const json& value, const std::string& field,
+                    size_t max_size = std::numeric_limits<int>::max()) const {
     if (!value.is_array()) fail(field, value, "must be an array");
+    if (value.size() > max_size)
+      fail(field, value, "more than the limit of " + std::to_string(max_size) + " entries");
     return value;
   }
 
@@ -76,39 +86,38 @@ std::string indexed(const std::string& field, size_t i) {
 }  // namespace
 
 AllocationProblem parseAllocationInstance(const std::string& json_text, const std::string& source) {
-  json doc;
-  try {
-    doc = json::parse(json_text);
-  } catch (const json::parse_error& e) {
-    throw InputError(source, "(document)", "", std::string("invalid JSON: ") + e.what());
-  }
+  const json doc = parseJsonBounded(json_text, source);
   const Reader in(source);
   if (!doc.is_object()) in.fail("(document)", doc, "must be a JSON object");
   in.onlyKeys(doc, "", {"agents", "tasks"});
 
   AllocationProblem problem;
-  const json& agents = in.array(in.member(doc, "", "agents"), "agents");
+  const json& agents = in.array(in.member(doc, "", "agents"), "agents", limits::kAllocationAgents);
   for (size_t i = 0; i < agents.size(); ++i)
     problem.agents.push_back(in.integer(agents[i], indexed("agents", i)));
 
-  const json& tasks = in.array(in.member(doc, "", "tasks"), "tasks");
+  const json& tasks = in.array(in.member(doc, "", "tasks"), "tasks", limits::kAllocationTasks);
   for (size_t k = 0; k < tasks.size(); ++k) {
     const std::string field = indexed("tasks", k);
     const json& t = tasks[k];
     if (!t.is_object()) in.fail(field, t, "must be an object");
     in.onlyKeys(t, field, {"id", "reward", "arrived", "candidates"});
     AllocationTask task;
-    task.id = in.integer(in.member(t, field, "id"), field + ".id");
-    const json& reward = in.array(in.member(t, field, "reward"), field + ".reward");
+    const json& id = in.member(t, field, "id");
+    task.id = in.integer(id, field + ".id");
+    if (task.id == std::numeric_limits<std::int32_t>::min())
+      in.fail(field + ".id", id, "reserved: the team wire's 'no task' value");
+    const json& reward = in.array(in.member(t, field, "reward"), field + ".reward", limits::kRewardLength);
     for (size_t n = 0; n < reward.size(); ++n)
       task.reward.push_back(in.number(reward[n], indexed(field + ".reward", n)));
     const json& arrived = in.member(t, field, "arrived", false);
     if (!arrived.is_null()) {
-      in.array(arrived, field + ".arrived");
+      in.array(arrived, field + ".arrived", limits::kAllocationAgents);
       for (size_t j = 0; j < arrived.size(); ++j)
         task.arrived.push_back(in.integer(arrived[j], indexed(field + ".arrived", j)));
     }
-    const json& candidates = in.array(in.member(t, field, "candidates"), field + ".candidates");
+    const json& candidates = in.array(in.member(t, field, "candidates"), field + ".candidates",
+                                      limits::kAllocationAgents);
     for (size_t j = 0; j < candidates.size(); ++j) {
       const std::string cfield = indexed(field + ".candidates", j);
       const json& c = candidates[j];
@@ -132,11 +141,8 @@ AllocationProblem parseAllocationInstance(const std::string& json_text, const st
 }
 
 AllocationProblem loadAllocationInstance(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw InputError(path, "(file)", path, "cannot open file");
-  std::stringstream text;
-  text << file.rdbuf();
-  return parseAllocationInstance(text.str(), path);
+  return parseAllocationInstance(
+      readInputFile(path, limits::kInstanceFileBytes, "allocation instance"), path);
 }
 
 std::string writeAllocationInstance(const AllocationProblem& problem) {

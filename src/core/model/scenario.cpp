@@ -1,10 +1,13 @@
 #include "dtpp/core/scenario.hpp"
 
 #include <algorithm>
+#include <cstdint>
+#include <limits>
 #include <fstream>
 #include <set>
 #include <sstream>
 
+#include "dtpp/core/input_limits.hpp"
 #include "yaml_reader.hpp"
 
 namespace dtpp {
@@ -33,13 +36,40 @@ void requireProbability(const YamlReader& r, double v) {
   if (v < 0.0 || v > 1.0) r.fail("must be a probability in [0, 1]");
 }
 
+// Size checks before anything is allocated (README, "Limits and exit codes").
+void checkGridSize(const YamlReader& grid, std::int64_t width, std::int64_t height) {
+  if (width < 1) grid.item(0).fail("the first row is empty");
+  if (width * height > limits::kGridCells)
+    grid.fail("a " + std::to_string(width) + "x" + std::to_string(height) +
+              " grid is larger than the limit of " + std::to_string(limits::kGridCells) +
+              " cells");
+}
+
+void checkTaskTimes(const YamlReader& t, const TaskSpec& task) {
+  if (task.id == std::numeric_limits<std::int32_t>::min())
+    t.child("id").fail("reserved: the team wire's 'no task' value");
+  if (task.tf > limits::kTime)
+    t.child("tf").fail("must be <= " + std::to_string(limits::kTime) + " (steps)");
+  if (task.tf - task.t0 > limits::kTaskHorizon)
+    t.child("tf").fail("tf - t0 = " + std::to_string(task.tf - task.t0) +
+                       " is longer than the limit of " + std::to_string(limits::kTaskHorizon) +
+                       " steps");
+}
+
+void checkRewardLength(const YamlReader& r) {
+  if (r.node().IsSequence() && r.size() > static_cast<size_t>(limits::kRewardLength))
+    r.fail("more than the limit of " + std::to_string(limits::kRewardLength) + " entries");
+}
+
 // Grid rows are written top row first; y counts from the bottom.
 GridWorld parseGrid(const YamlReader& scenario) {
   const YamlReader grid = scenario.child("grid");
   grid.expectSequence();
   if (grid.size() == 0) grid.fail("the grid needs at least one row");
   const int height = static_cast<int>(grid.size());
-  const int width = static_cast<int>(grid.item(0).asString().size());
+  const std::int64_t row_length = static_cast<std::int64_t>(grid.item(0).asString().size());
+  checkGridSize(grid, row_length, height);
+  const int width = static_cast<int>(row_length);
   std::vector<CellKind> kinds(static_cast<size_t>(width) * height);
   std::vector<bool> blocked(kinds.size(), false);
   std::vector<double> prior(kinds.size(), 0.5);
@@ -195,6 +225,7 @@ std::vector<AgentId> parseCandidates(const YamlReader& r, const std::vector<Agen
 }
 
 std::vector<double> parseReward(const YamlReader& r) {
+  checkRewardLength(r);
   const std::vector<double> reward = r.asDoubles();
   if (reward.empty()) r.fail("the reward vector needs at least r_0");
   return reward;
@@ -227,6 +258,7 @@ std::vector<TaskSpec> parseTasks(const YamlReader& scenario, const GridWorld& w,
     task.tf = t.child("tf").asInt();
     if (task.tf <= task.t0)
       t.child("tf").fail("must be greater than t0 (" + std::to_string(task.t0) + ")");
+    checkTaskTimes(t, task);
     task.reward = parseReward(t.child("reward"));
     if (t.has("candidates")) task.candidates = parseCandidates(t.child("candidates"), agents);
     tasks.push_back(task);
@@ -246,6 +278,8 @@ TaskGeneratorSpec parseGenerator(const YamlReader& g, const std::vector<AgentSpe
     const std::vector<int> range = h.asInts();
     if (range.size() != 2 || range[0] < 1 || range[1] < range[0])
       h.fail("must be [min, max] with 1 <= min <= max");
+    if (range[1] > limits::kTaskHorizon)
+      h.fail("max is longer than the limit of " + std::to_string(limits::kTaskHorizon) + " steps");
     spec.horizon_min = range[0];
     spec.horizon_max = range[1];
   }
@@ -293,11 +327,7 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source_n
 }
 
 Scenario loadScenario(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "(file)", path, "cannot open the scenario file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseScenario(text.str(), path);
+  return parseScenario(readInputFile(path, limits::kScenarioFileBytes, "scenario"), path);
 }
 
 }  // namespace dtpp

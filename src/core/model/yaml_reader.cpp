@@ -16,8 +16,13 @@ YamlReader YamlReader::item(size_t i) const {
 
 void YamlReader::expectMap(const std::set<std::string>& allowed) const {
   if (!node_.IsMap()) fail("expected a mapping");
+  std::set<std::string> seen;
   for (const auto& kv : node_) {
+    if (!kv.first.IsScalar()) fail("expected a mapping with plain keys");
     const std::string key = kv.first.as<std::string>();
+    // yaml-cpp keeps both entries of a repeated key and node[key] returns the first: refuse.
+    if (!seen.insert(key).second)
+      throw InputError(file_, path_.empty() ? key : path_ + "." + key, "", "duplicate key");
     if (!allowed.count(key)) {
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
@@ -32,7 +37,12 @@ void YamlReader::expectSequence() const {
 }
 
 void YamlReader::fail(const std::string& what) const {
-  throw InputError(file_, path_, text(), what);
+  // The value as one short line: a whole (binary, huge) document must not become the message.
+  std::string value = text();
+  if (value.size() > 80) value = value.substr(0, 80) + "...";
+  for (char& c : value)
+    if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) c = '?';
+  throw InputError(file_, path_, value, what);
 }
 
 std::string YamlReader::text() const {
