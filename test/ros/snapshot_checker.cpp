@@ -28,6 +28,13 @@
 namespace dtpp {
 namespace {
 
+// DTPP_TEST_TIME_SCALE (default 1) multiplies every wait below (README, "Running the tests").
+double timeScale() {
+  const char* text = std::getenv("DTPP_TEST_TIME_SCALE");
+  const double v = text ? std::atof(text) : 1.0;
+  return v > 0.0 ? v : 1.0;
+}
+
 struct Params {
   std::string scenario, trace, output_dir;
   int step = 0, width = 0, height = 0;
@@ -37,9 +44,9 @@ Params g;
 
 std::string snapViaService() {
   const std::string name = "/snapshot_node/snap";
-  if (!ros::service::waitForService(name, ros::Duration(30.0))) return "";
+  if (!ros::service::waitForService(name, ros::Duration(30.0 * timeScale()))) return "";
   // The service fails until the latched markers have reached snapshot_node.
-  for (int attempt = 0; attempt < 300; ++attempt) {
+  for (int attempt = 0; attempt < static_cast<int>(300 * timeScale()); ++attempt) {
     std_srvs::Trigger srv;
     if (ros::service::call(name, srv) && srv.response.success) return srv.response.message;
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
@@ -175,7 +182,8 @@ TEST_F(SnapshotTest, TimerWritesNumberedSnapshots) {
   ASSERT_FALSE(service_png_.empty());
   const std::regex pattern("snapshot_([0-9]{4})\\.png");
   std::vector<int> indices;
-  for (int wait = 0; wait < 200; ++wait) {  // period 0.25 s: a few files within 20 s
+  // Period 0.25 s: a few files within 20 s.
+  for (int wait = 0; wait < static_cast<int>(200 * timeScale()); ++wait) {
     indices.clear();
     for (const auto& e : std::filesystem::directory_iterator(g.output_dir)) {
       std::smatch m;
@@ -185,7 +193,8 @@ TEST_F(SnapshotTest, TimerWritesNumberedSnapshots) {
     if (indices.size() >= 4) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
-  ASSERT_GE(indices.size(), 4u);
+  ASSERT_GE(indices.size(), 4u) << "waited " << 20 * timeScale()
+                                << " s for four timer snapshots in " << g.output_dir;
   std::sort(indices.begin(), indices.end());
   for (size_t k = 0; k < indices.size(); ++k) EXPECT_EQ(indices[k], static_cast<int>(k));
   // The scene did not change, so every finished file holds the same picture (the newest may

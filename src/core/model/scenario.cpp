@@ -3,9 +3,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <limits>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include "dtpp/core/input_limits.hpp"
 #include "yaml_reader.hpp"
