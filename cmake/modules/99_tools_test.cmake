@@ -3,7 +3,7 @@
 if(NOT CATKIN_ENABLE_TESTING)
   return()
 endif()
-dtpp_gtests(DIR test/tools LIBS)
+dtpp_gtests(DIR test/tools LIBS dtpp_model nlohmann_json::nlohmann_json)
 if(TARGET dtpp_bad_inputs_test)
   add_dependencies(dtpp_bad_inputs_test dtpp_policy dtpp_run dtpp_allocate dtpp_render_tool)
   target_compile_definitions(dtpp_bad_inputs_test PRIVATE
