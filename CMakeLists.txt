@@ -35,10 +35,19 @@ if(DTPP_MSG_FILES)
   generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 endif()
 
+# Exported to downstream packages (find_package(catkin REQUIRED COMPONENTS dtpp)): the ROS-free
+# core libraries, static, listed users first so that a static link resolves, and what their
+# headers and code need: Eigen's headers and yaml-cpp (absolute path: a downstream package need
+# not find yaml-cpp itself). test/downstream checks it against the devel and install spaces.
+set(DTPP_EXPORTED_LIBRARIES dtpp_loop dtpp_allocation dtpp_local dtpp_model)
+get_target_property(dtpp_yaml_cpp_location yaml-cpp LOCATION)
+set(dtpp_yaml_cpp_LIBRARIES ${dtpp_yaml_cpp_location})
+set(dtpp_eigen_INCLUDE_DIRS ${EIGEN3_INCLUDE_DIRS})
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES dtpp_model dtpp_allocation dtpp_local dtpp_loop
-  CATKIN_DEPENDS roscpp rospy std_msgs std_srvs geometry_msgs nav_msgs visualization_msgs tf2 tf2_ros message_runtime)
+  LIBRARIES ${DTPP_EXPORTED_LIBRARIES}
+  CATKIN_DEPENDS roscpp rospy std_msgs std_srvs geometry_msgs nav_msgs visualization_msgs tf2 tf2_ros message_runtime
+  DEPENDS dtpp_eigen dtpp_yaml_cpp)
 catkin_install_python(PROGRAMS scripts/task_generator.py scripts/compare_records.py scripts/plot_trace.py scripts/plot_montecarlo.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # Each module owns one fragment in cmake/modules/ (NN_name.cmake, included in order), so that
@@ -56,4 +65,5 @@ foreach(module_file ${DTPP_MODULE_FILES})
 endforeach()
 
 install(DIRECTORY include/dtpp/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(TARGETS ${DTPP_EXPORTED_LIBRARIES} ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY scenarios launch_scripts rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -10,36 +10,52 @@
   <maintainer email="dtpp@example.org">dtpp developers</maintainer>
   <license>BSD-3-Clause</license>
 
+  <!-- Keys: ROS packages by name; system libraries by their key in the ROS rosdep database
+       (rosdep/base.yaml, python.yaml). Debian 12 resolves them offline with
+       rosdep/debian-bookworm.yaml (README.md, "Packaging"); launch_scripts/install_deps.sh
+       installs the same Debian packages. -->
   <buildtool_depend>catkin</buildtool_depend>
 
   <build_depend>message_generation</build_depend>
   <build_depend>pkg-config</build_depend>
+  <build_depend>cli11</build_depend>
   <build_export_depend>message_runtime</build_export_depend>
   <exec_depend>message_runtime</exec_depend>
 
   <depend>roscpp</depend>
   <depend>rospy</depend>
   <depend>std_msgs</depend>
+  <depend>std_srvs</depend>
   <depend>geometry_msgs</depend>
   <depend>nav_msgs</depend>
   <depend>visualization_msgs</depend>
+  <depend>rosgraph_msgs</depend>
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
-  <depend>std_srvs</depend>
-  <depend>coinor-libipopt-dev</depend>
-  <depend>libcli11-dev</depend>
+  <!-- Exported with the core libraries (headers and link). -->
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <depend>nlohmann-json-dev</depend>
-  <depend>libode-dev</depend>
-  <depend>lcm</depend>
+  <!-- Team transport, physics, Segway MPC, renderer. -->
+  <depend>liblcm-dev</depend>
+  <depend>opende</depend>
+  <depend>coinor-libipopt-dev</depend>
+  <depend>libnlopt-cxx-dev</depend>
   <depend>libosmesa6-dev</depend>
   <depend>libfreetype6-dev</depend>
   <depend>libpng-dev</depend>
-  <depend>nlopt</depend>
 
+  <!-- What the launch files, scripts and README recipes run. -->
+  <exec_depend>roslaunch</exec_depend>
+  <exec_depend>rosbash</exec_depend>
+  <exec_depend>rviz</exec_depend>
+  <exec_depend>robot_state_publisher</exec_depend>
+  <exec_depend>fonts-dejavu-core</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>iproute2</exec_depend>
+  <exec_depend>util-linux</exec_depend>
 
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>

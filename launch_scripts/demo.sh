@@ -13,14 +13,17 @@
 #   --seed S         world and task-generator seed (default 1)
 #   --steps N        steps to run (default 100)
 #   --scenario FILE  scenario file (default scenarios/turtlebot_experiment.yaml)
-#   --no-build       use the already built workspace (DTPP_WS, default build/ws) as it is
+#   --no-build       use the already built workspace (launch_scripts/workspace.sh) as it is
+#
+# The build makes only what the chosen mode runs (no tests, no benchmarks): build.sh with
+# DTPP_TARGETS.
 #
 # Output folder: trace.jsonl (one JSON object per time step), summary.json, run.txt (the
 # one-line result), trace.png (task assignment and expected pure reward over the whole run, the
 # paper's Fig. 8), trace_first30.png (the first 30 steps), snapshots.png and step_0000.png
 # (rviz-like pictures from dtpp_render); with --mode ros|physics also planner_<id>.jsonl and
 # roslaunch.log. Formats: docs/loop.md.
-# Environment: DTPP_WS (workspace, see build.sh).
+# Environment: DTPP_WS (workspace, see build.sh and workspace.sh).
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
@@ -31,7 +34,7 @@ steps=100
 scenario="$repo/scenarios/turtlebot_experiment.yaml"
 build=1
 
-usage() { sed -n '2,18p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,/^set -euo/{/^#/p}' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 die() { echo "demo.sh: $*" >&2; exit 2; }
 
 while [ $# -gt 0 ]; do
@@ -57,9 +60,14 @@ case "$mode" in
 esac
 
 if [ "$build" = 1 ]; then
-  ws=$("$repo/launch_scripts/build.sh" | tail -n 1)
+  targets="dtpp_run dtpp_render_tool"
+  case "$mode" in
+    ros) targets="$targets planner_node kinematic_simulator_node dtpp_generate_messages" ;;
+    physics) targets="$targets planner_node simulator_node dtpp_generate_messages" ;;
+  esac
+  ws=$(DTPP_TARGETS="$targets" "$repo/launch_scripts/build.sh" | tail -n 1)
 else
-  ws=${DTPP_WS:-$repo/build/ws}
+  ws=$("$repo/launch_scripts/workspace.sh")
 fi
 bin="$ws/devel/lib/dtpp"
 [ -x "$bin/dtpp_run" ] || die "dtpp_run was not built in $bin"

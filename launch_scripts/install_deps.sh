@@ -9,9 +9,13 @@ packages=(
   build-essential cmake pkg-config clang-format
   # ROS Noetic (Debian packages)
   ros-core-dev catkin python3-catkin-pkg libroscpp-dev python3-rospy librostest-dev python3-rostest
-  libtf2-dev libtf2-ros-dev ros-message-generation python3-genpy
-  libstd-msgs-dev libgeometry-msgs-dev libnav-msgs-dev libvisualization-msgs-dev
-  ros-nav-msgs ros-visualization-msgs
+  libtf2-dev libtf2-ros-dev python3-tf2-ros ros-message-generation ros-message-runtime python3-genpy
+  libstd-msgs-dev python3-std-msgs libgeometry-msgs-dev python3-geometry-msgs
+  libnav-msgs-dev python3-nav-msgs libvisualization-msgs-dev python3-visualization-msgs
+  libros-rosgraph-msgs-dev python3-rosgraph-msgs ros-nav-msgs ros-visualization-msgs
+  # ROS tools the README uses: rosrun, roslaunch, rviz, robot_state_publisher; rosdep (packaging
+  # check, launch_scripts/rosdep_check.sh)
+  rosbash python3-roslaunch rviz ros-robot-state-publisher python3-rosdep2
   # messaging, physics, rendering
   liblcm-dev liblcm-bin libglib2.0-dev libode-dev libosmesa6-dev libfreetype-dev fonts-dejavu-core
   libpng-dev

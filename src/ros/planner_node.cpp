@@ -19,9 +19,14 @@
 
 #include "dtpp/comm/digest.hpp"
 #include "dtpp/comm/lcm_transport.hpp"
+#include "dtpp/core/loop/progress_meter.hpp"
+#include "dtpp/core/scenario_models.hpp"
 #include "dtpp/core/task_synthesis.hpp"
 #include "dtpp/ros/conversions.hpp"
 #include "dtpp/ros/param_loader.hpp"
+#include "dtpp/ros/planner_params.hpp"
+#include "dtpp/ros/planner_watchdog.hpp"
+#include "dtpp/ros/robot_claim.hpp"
 #include "dtpp/ros/ros_robot_link.hpp"
 #include "dtpp/ros/scene_markers.hpp"
 #include "dtpp/runtime/planner_runtime.hpp"
@@ -29,24 +34,6 @@
 namespace dtpp {
 
 namespace {
-
-std::string fileText(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-int defaultSteps(const Scenario& s) {
-  if (s.task_generator) return 100;
-  int steps = 1;
-  for (const TaskSpec& t : s.tasks) steps = std::max(steps, t.tf);
-  return steps;
-}
-
-std::chrono::milliseconds millis(double seconds) {
-  return std::chrono::milliseconds(static_cast<long>(std::llround(1000.0 * seconds)));
-}
 
 nlohmann::json countersJson(const ChannelCounters& c) {
   return {{"published", c.published},
@@ -119,123 +106,71 @@ std::int64_t plannerFingerprint(const std::string& scenario_text, std::uint64_t 
 
 struct PlannerNode::Impl {
   ros::NodeHandle& nh;
-  Scenario scenario;
-  int robot_id = 0;
-  int steps = 0;
-  std::string record_path;
-  ClosedLoopOptions options;
-  RuntimeOptions runtime;
-  bool heartbeat_thread = true;
-  double heartbeat_period = 0.1;
+  const PlannerNodeParams params;
+  const Scenario& scenario = params.scenario;
+  const int robot_id = params.robot_id;
+  const ScenarioModels models;
+  PolicyLibrary library;
   TransportConfig cfg;
-  LcmTransportOptions lcm;
   std::mutex odom_mutex;  // before the subscribers and the runtime that use it
   std::optional<Cell> odom_cell;
-  std::unique_ptr<Momdp> planning, execution;
-  std::unique_ptr<PolicyLibrary> library;
+  std::unique_ptr<RobotClaim> claim;
   std::unique_ptr<LcmTransport> transport;
   std::unique_ptr<RosRobotLink> link;
+  std::unique_ptr<PlannerWatchdog> watchdog;
   std::unique_ptr<PlannerRuntime> rt;
   std::unique_ptr<HeartbeatThread> heartbeats;
   ros::Publisher steps_pub, status_pub;
-  bool markers = true;
-  bool world_markers = false;
   ros::Publisher markers_pub;
   MarkerLayer marker_layer;            // what this planner has shown on /dtpp/markers
   std::optional<double> marker_yaw;    // heading of the last planned move (kept while idle)
   ros::Subscriber odom_sub, task_sub;  // destroyed before the runtime their callbacks use
 
-  Impl(ros::NodeHandle& n, ros::NodeHandle& pn) : nh(n) {
-    const ParamLoader p(pn);
-    const std::string scenario_path = p.requiredString("scenario");
-    scenario = loadScenario(scenario_path);
-    robot_id = p.requiredInt("robot_id");
-    if (!scenario.agent(robot_id))
-      p.fail("robot_id", std::to_string(robot_id), "the scenario has no agent with this id");
-    steps = p.get<int>("steps", defaultSteps(scenario));
-    if (steps < 0) p.fail("steps", std::to_string(steps), "must be >= 0");
-    options.seed = static_cast<std::uint64_t>(p.get<int>("seed", 1));
-    options.planner = plannerOptions(scenario.planner);
-    const std::string allocator = p.get<std::string>("allocator", "maxsum");
-    const auto kind = parseAllocatorKind(allocator);
-    if (!kind) p.fail("allocator", allocator, "must be maxsum, bounded, exact or greedy");
-    options.planner.allocator = *kind;
-    options.planner.local_resolution = p.get<bool>("local_resolution", true);
-    runtime.resend_period = millis(p.getInRange("resend_period", 0.02, 0.001, 10.0));
-    runtime.member_timeout = millis(p.getInRange("member_timeout", 10.0, 0.1, 3600.0));
-    runtime.startup_timeout = millis(p.getInRange("startup_timeout", 120.0, 0.1, 86400.0));
-    heartbeat_period = p.getInRange("heartbeat_period", 0.1, 0.005, 60.0);
-    heartbeat_thread = p.get<bool>("heartbeat_thread", true);
-    runtime.heartbeat_period =
-        heartbeat_thread ? std::chrono::milliseconds(0) : millis(heartbeat_period);
-    const std::string start = p.get<std::string>("start", "auto");
-    if (start == "fresh")
-      runtime.start = StartMode::kFresh;
-    else if (start == "join")
-      runtime.start = StartMode::kJoin;
-    else if (start == "auto")
-      runtime.start = StartMode::kAuto;
-    else
-      p.fail("start", start, "must be fresh, join or auto");
-    runtime.join_listen = millis(p.getInRange("join_listen", 1.0, 0.0, 600.0));
-    runtime.join_timeout = millis(p.getInRange("join_timeout", 0.0, 0.0, 86400.0));
-    runtime.rejoin_on_exclusion = p.get<bool>("rejoin_on_exclusion", true);
-    runtime.external_tasks = p.get<bool>("external_tasks", false);
-    runtime.external_start_wait = millis(p.getInRange("task_wait", 10.0, 0.0, 3600.0));
-    runtime.task_settle = millis(p.getInRange("task_settle", 0.5, 0.0, 60.0));
-    runtime.die_at_step = p.get<int>("die_at_step", -1);
-    const std::string die_point = p.get<std::string>("die_point", "start");
-    const auto point = parseDeathPoint(die_point);
-    if (!point)
-      p.fail("die_point", die_point, "must be start, maxsum, ready, committed or commanded");
-    runtime.die_point = runtime.die_at_step >= 0 ? *point : DeathPoint::kNone;
-    record_path = p.get<std::string>("record", "");
-    markers = p.get<bool>("markers", true);
-    AgentId lowest = robot_id;
-    for (const AgentSpec& a : scenario.agents) lowest = std::min(lowest, a.id);
-    // One world layer per team: every planner holds the same belief, so the lowest id shows it.
-    world_markers = p.get<bool>("world_markers", robot_id == lowest);
-
-    planning = std::make_unique<Momdp>(buildGridMomdp(scenario.world, scenario.model));
-    GridModelParams exec = scenario.model;
-    exec.move_failure_probability = 0.0;
-    execution = std::make_unique<Momdp>(buildGridMomdp(scenario.world, exec));
-    library = std::make_unique<PolicyLibrary>(*planning, scenario.world,
-                                              synthesisOptions(scenario.planner));
-
-    cfg.team = p.get<int>("team", 0);
+  Impl(ros::NodeHandle& n, ros::NodeHandle& pn)
+      : nh(n),
+        params(loadPlannerNodeParams(ParamLoader(pn))),
+        models(scenario),
+        library(models.planning, scenario.world, synthesisOptions(scenario.planner)) {
+    claim = std::make_unique<RobotClaim>(nh, params.transport.team, robot_id);
+    cfg = params.transport;
     cfg.self_id = robot_id;
     cfg.incarnation = static_cast<std::int64_t>(ros::WallTime::now().toNSec());
-    cfg.fingerprint = plannerFingerprint(fileText(scenario_path), options.seed, allocator,
-                                         options.planner.local_resolution, runtime.external_tasks);
+    cfg.fingerprint = plannerFingerprint(
+        params.scenario_text, params.loop.seed, toString(params.loop.planner.allocator),
+        params.loop.planner.local_resolution, params.runtime.external_tasks);
     for (const AgentSpec& a : scenario.agents) cfg.limits.agents.push_back(a.id);
     cfg.limits.grid_width = scenario.world.width();
     cfg.limits.grid_height = scenario.world.height();
     cfg.limits.num_observations = 1 << scenario.world.numUncertain();
-    cfg.loss.receive_drop_rate = p.getInRange("drop_rate", 0.0, 0.0, 1.0);
-    cfg.loss.seed = static_cast<std::uint64_t>(robot_id) * 7919 + options.seed;
-    lcm.url = p.get<std::string>("lcm_url", lcm.url);
-    transport = std::make_unique<LcmTransport>(cfg, lcm);
+    cfg.loss.seed = static_cast<std::uint64_t>(robot_id) * 7919 + params.loop.seed;
+    transport = std::make_unique<LcmTransport>(cfg, params.lcm);
     link = std::make_unique<RosRobotLink>(nh, robot_id, scenario.cell_size);
+    watchdog = std::make_unique<PlannerWatchdog>(
+        PlannerWatchdog::Probes{
+            "planner " + std::to_string(robot_id) + " (" + ros::this_node::getName() + ")",
+            [this] { return link->commandSubscribers(); }, link->commandTopic()},
+        params.watchdog);
     steps_pub = nh.advertise<dtpp::StepRecord>("/dtpp/steps", 100, true);
     status_pub = nh.advertise<std_msgs::String>("/dtpp/planner_status", 100, true);
     // Latched: rviz or snapshot_node started later get this planner's current picture.
-    if (markers)
+    if (params.markers)
       markers_pub = nh.advertise<visualization_msgs::MarkerArray>("/dtpp/markers", 10, true);
 
     const std::string ns = "/robot_" + std::to_string(robot_id);
     odom_sub = nh.subscribe(ns + "/odom", 5, &Impl::onOdom, this);
+    RuntimeOptions runtime = params.runtime;
     runtime.current_cell = [this] {
       std::lock_guard<std::mutex> lock(odom_mutex);
       return odom_cell;
     };
-    rt = std::make_unique<PlannerRuntime>(scenario, *planning, *execution, *library, robot_id,
-                                          *transport, *link, options, runtime);
+    runtime.stop_requested = [this] { return watchdog->stopRequested(); };
+    rt = std::make_unique<PlannerRuntime>(scenario, models.planning, models.execution, library,
+                                          robot_id, *transport, *link, params.loop, runtime);
     if (runtime.external_tasks) task_sub = nh.subscribe("/dtpp/tasks", 1000, &Impl::onTask, this);
-    if (heartbeat_thread) {
-      LcmTransportOptions hb = lcm;
+    if (params.heartbeat_thread) {
+      LcmTransportOptions hb = params.lcm;
       hb.self_test_timeout_ms = 0;  // the main transport has tested the loopback already
-      heartbeats = std::make_unique<HeartbeatThread>(cfg, hb, millis(heartbeat_period), *rt);
+      heartbeats = std::make_unique<HeartbeatThread>(cfg, hb, params.heartbeat_period, *rt);
     }
   }
 
@@ -305,7 +240,7 @@ struct PlannerNode::Impl {
     const GridSceneState scene =
         liveSceneState(scenario, belief, {self}, taskViews(rt->state().book().tasks(), r.t), r.t);
     std::set<SceneLayer> layers{SceneLayer::kRobots, SceneLayer::kTasks};
-    if (world_markers) layers.insert(SceneLayer::kWorld);
+    if (params.world_markers) layers.insert(SceneLayer::kWorld);
     std::vector<SceneMarker> shown = sceneLayerMarkers(scene, layers);
     // Every planner shows the (same) tasks; per-robot namespaces keep one planner's updates and
     // DELETEs from touching another's. Robot markers are per robot already (id or ns robot_<id>).
@@ -332,7 +267,7 @@ struct PlannerNode::Impl {
     m.digests_agree = r.digests_agree;
     m.step_seconds = r.step_seconds;
     steps_pub.publish(m);
-    if (markers) {
+    if (params.markers) {
       try {
         publishMarkers(r, belief, m.header.stamp);
       } catch (const std::exception& e) {  // a picture must never stop the team
@@ -361,25 +296,51 @@ struct PlannerNode::Impl {
     }
   }
 
+  // One line of progress every ~progress_period (steps done, rate); the team's size when it
+  // changes or a step needed more than one attempt.
+  void logStep(const RuntimeStepRecord& r, ProgressMeter& progress) {
+    if (r.attempts > 1 || r.members.size() != scenario.agents.size())
+      ROS_INFO("planner %d: step %d with %zu members after %d attempt(s)", robot_id, r.t,
+               r.members.size(), r.attempts);
+    if (auto line = progress.update(r.t, ProgressMeter::Clock::now()))
+      ROS_INFO("planner %d: %s", robot_id, line->c_str());
+    ROS_DEBUG("planner %d: step %d action %s", robot_id, r.t, gridActionName(r.action));
+  }
+
+  void publishFinalStatus(const std::string& stopped) {
+    nlohmann::json j = statusJson(nullptr, stopped.empty());
+    if (!stopped.empty()) j["stopped"] = stopped;
+    std_msgs::String s;
+    s.data = j.dump();
+    status_pub.publish(s);
+  }
+
   int run() {
     std::ofstream record;
-    if (!record_path.empty()) record.open(record_path);
-    ROS_INFO("planner %d: %zu robots, %d steps, LCM %s%s%s", robot_id, scenario.agents.size(),
-             steps, transport->effectiveUrl().c_str(),
-             runtime.external_tasks ? ", external tasks" : "",
-             !markers        ? ", no markers"
-             : world_markers ? ", markers with the world layer"
-                             : "");
-    rt->run(steps, [&](const RuntimeStepRecord& r) {
-      publish(r, record);
-      if (r.attempts > 1 || r.members.size() != scenario.agents.size())
-        ROS_INFO("planner %d: step %d with %zu members after %d attempt(s)", robot_id, r.t,
-                 r.members.size(), r.attempts);
-      ROS_DEBUG("planner %d: step %d action %s", robot_id, r.t, gridActionName(r.action));
-    });
-    std_msgs::String s;
-    s.data = statusJson(nullptr, true).dump();
-    status_pub.publish(s);
+    if (!params.record.empty()) record.open(params.record);
+    ROS_INFO("planner %d (%s): %zu robots, %d steps, LCM %s%s%s", robot_id,
+             ros::this_node::getName().c_str(), scenario.agents.size(), params.steps,
+             transport->effectiveUrl().c_str(),
+             params.runtime.external_tasks ? ", external tasks" : "",
+             !params.markers        ? ", no markers"
+             : params.world_markers ? ", markers with the world layer"
+                                    : "");
+    ProgressMeter progress(params.steps, params.progress_period, ProgressMeter::Clock::now());
+    try {
+      rt->run(params.steps, [&](const RuntimeStepRecord& r) {
+        publish(r, record);
+        logStep(r, progress);
+      });
+    } catch (const RuntimeStopped&) {
+      const PlannerStop stop = *watchdog->stop();
+      if (stop.kind == PlannerStop::Kind::kSignal)
+        ROS_WARN("%s at step %d", stop.message.c_str(), rt->status().step);
+      else
+        ROS_ERROR("%s at step %d", stop.message.c_str(), rt->status().step);
+      publishFinalStatus(stop.message);
+      return stop.exit_status;
+    }
+    publishFinalStatus("");
     ROS_INFO("planner %d: done, %d digest mismatches", robot_id, rt->digestMismatches());
     ros::WallDuration(0.2).sleep();  // let the latched status reach late subscribers
     return rt->digestMismatches() == 0 ? 0 : 3;

@@ -387,6 +387,7 @@ struct PlannerRuntime::Impl {
   // One poll with the periodic duties: re-publish our latest message, pending announcements and
   // transfers every resend period, heartbeats every heartbeat period.
   void pollOnce(int ms) {
+    if (rt.stop_requested && rt.stop_requested()) throw RuntimeStopped("stop requested");
     const auto start = Clock::now();
     transport.poll(std::chrono::milliseconds(ms));
     const auto now = Clock::now();

@@ -5,18 +5,12 @@
 #include <iostream>
 
 #include "dtpp/core/error.hpp"
+#include "dtpp/core/loop/progress_meter.hpp"
 #include "dtpp/core/loop/trace_io.hpp"
 #include "dtpp/core/scenario_models.hpp"
 #include "dtpp/core/task_synthesis.hpp"
 
 namespace {
-
-int defaultSteps(const dtpp::Scenario& s) {
-  if (s.task_generator) return 100;
-  int steps = 1;
-  for (const dtpp::TaskSpec& t : s.tasks) steps = std::max(steps, t.tf);
-  return steps;
-}
 
 std::ofstream openOutput(const std::string& path, const char* flag) {
   std::ofstream out(path);
@@ -43,7 +37,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"maxsum", "bounded", "exact", "greedy"}));
   app.add_flag("--no-local-resolution", no_local,
                "robots follow their policies; collisions possible");
-  app.add_flag("--quiet", quiet, "print nothing but errors");
+  app.add_flag("--quiet", quiet, "print nothing but errors (no progress lines on stderr)");
   CLI11_PARSE(app, argc, argv);
   try {
     const dtpp::Scenario sc = dtpp::loadScenario(scenario_path);
@@ -57,10 +51,15 @@ int main(int argc, char** argv) {
     std::ofstream trace;
     if (!trace_path.empty()) trace = openOutput(trace_path, "--trace");
     dtpp::ClosedLoop loop(sc, models.planning, models.execution, library, options);
-    const dtpp::EpisodeSummary summary =
-        loop.run(steps >= 0 ? steps : defaultSteps(sc), [&](const dtpp::TraceStep& r) {
-          if (trace) trace << dtpp::traceStepToJson(r).dump() << "\n";
-        });
+    const int total = steps >= 0 ? steps : dtpp::defaultSteps(sc);
+    // Long runs say how far they are on stderr every 5 s (stdout keeps the one-line result).
+    dtpp::ProgressMeter progress(total, std::chrono::milliseconds(quiet ? 0 : 5000),
+                                 dtpp::ProgressMeter::Clock::now());
+    const dtpp::EpisodeSummary summary = loop.run(total, [&](const dtpp::TraceStep& r) {
+      if (trace) trace << dtpp::traceStepToJson(r).dump() << "\n";
+      if (auto line = progress.update(r.t, dtpp::ProgressMeter::Clock::now()))
+        std::cerr << "dtpp_run: " << *line << std::endl;
+    });
     const nlohmann::json js = dtpp::summaryToJson(summary);
     if (!summary_path.empty()) openOutput(summary_path, "--summary") << js.dump(2) << "\n";
     if (!quiet)

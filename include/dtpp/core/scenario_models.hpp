@@ -10,6 +10,10 @@ namespace dtpp {
 /// `planning` with move_failure_probability = 0.
 GridModelParams executionParams(const GridModelParams& planning);
 
+/// Steps a run of the scenario takes when none are given (dtpp_run, planner_node): the last task
+/// deadline `tf` (at least 1), or 100 when the scenario has a task generator.
+int defaultSteps(const Scenario& s);
+
 struct ScenarioModels {
   Momdp planning;
   Momdp execution;

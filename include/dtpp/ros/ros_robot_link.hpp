@@ -6,6 +6,7 @@
 
 #include <map>
 #include <mutex>
+#include <string>
 
 #include "dtpp/runtime/robot_link.hpp"
 
@@ -16,6 +17,9 @@ class RosRobotLink : public RobotLink {
   RosRobotLink(ros::NodeHandle& nh, AgentId id, double cell_size);
   void command(Time t, const Cell& from, ActionId action, const Cell& target) override;
   std::optional<RobotArrival> arrival(Time t) override;
+  /// Live subscribers of the command topic (the simulator); thread-safe.
+  int commandSubscribers() const { return static_cast<int>(command_pub_.getNumSubscribers()); }
+  std::string commandTopic() const { return command_pub_.getTopic(); }
 
  private:
   void onObservation(const dtpp::Observation::ConstPtr& msg);

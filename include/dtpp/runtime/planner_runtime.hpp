@@ -92,6 +92,9 @@ struct RuntimeOptions {
   /// > 0: at die_at_step / die_point stall this long (no polling, no heartbeats) instead of
   /// dying: a false suspicion for the others.
   std::chrono::milliseconds debug_stall{0};
+  /// Asked before every wait of run() (about every millisecond while waiting); true ends run()
+  /// with RuntimeStopped, e.g. on Ctrl-C or a lost ROS master in planner_node. Empty: never.
+  std::function<bool()> stop_requested;
 };
 
 /// What one robot decided at one step (compared against dtpp_run by the tests).
@@ -129,6 +132,11 @@ class TeamTimeout : public std::runtime_error {
 };
 /// The team has dropped this robot (it was considered gone) and rejoin_on_exclusion is off.
 class TeamExcluded : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+/// RuntimeOptions::stop_requested returned true: run() was left at a wait, the team not told.
+class RuntimeStopped : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };

@@ -1,0 +1,10 @@
+cmake_minimum_required(VERSION 3.16)
+project(dtpp_downstream_check LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+# All a user of dtpp writes: dtpp's include directories and libraries come with catkin.
+find_package(catkin REQUIRED COMPONENTS dtpp)
+catkin_package()
+add_executable(synthesize_policies src/synthesize_policies.cpp)
+target_include_directories(synthesize_policies PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(synthesize_policies ${catkin_LIBRARIES})
