@@ -8,9 +8,13 @@
 # Usage: launch_scripts/netns_shell.sh [NAME] [-- COMMAND [ARG...]]
 #        launch_scripts/netns_shell.sh --delete [NAME]
 #        launch_scripts/netns_shell.sh --list
+#        launch_scripts/netns_shell.sh --pids [NAME]
 #   NAME       namespace name (default: dtpp); letters, digits, '-', '_'
 #   COMMAND    run it in the namespace instead of an interactive shell
-#   --delete   remove the namespace (processes still inside keep it until they exit)
+#   --pids     print the ids of the processes in the namespace (process ids are not private:
+#              kill these rather than by name, which would reach other namespaces)
+#   --delete   end every process still in the namespace (SIGINT, then SIGTERM after 5 s, then
+#              SIGKILL after 10 s) and remove it
 # Inside: ROS_HOSTNAME=localhost, ROS_MASTER_URI=http://localhost:11311, ROS_IP unset,
 # DTPP_IN_NETNS=1, DTPP_NETNS=NAME; an interactive shell also sources the workspace's
 # devel/setup.bash (launch_scripts/workspace.sh) when it has been built, and shows
@@ -27,6 +31,7 @@ action=enter
 case "${1:-}" in
   --delete) action=delete; shift ;;
   --list) action=list; shift ;;
+  --pids) action=pids; shift ;;
   -h|--help) sed -n '2,/^set -euo/{/^#/p}' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
 esac
 name=dtpp
@@ -56,11 +61,48 @@ if [ "$action" = list ]; then
   exit 0
 fi
 
+# Processes (other than the holder) whose network namespace is the one of pid $1.
+pids_in() {
+  local ns p
+  ns=$(readlink "/proc/$1/ns/net") || return 0
+  for p in /proc/[0-9]*; do
+    p=${p#/proc/}
+    [ "$p" != "$1" ] && [ "$(readlink "/proc/$p/ns/net" 2>/dev/null)" = "$ns" ] && echo "$p"
+  done
+  return 0
+}
+
+# Ends every process of the namespace: SIGINT (a clean stop for planners and roslaunch), SIGTERM
+# after 5 s, SIGKILL after 10 s.
+end_processes() {
+  local sig pids
+  for sig in INT TERM KILL; do
+    pids=$("$@")
+    [ -z "$pids" ] && return 0
+    kill -s $sig $pids 2>/dev/null || true
+    for _ in $(seq 50); do
+      [ -z "$("$@")" ] && return 0
+      sleep 0.1
+    done
+  done
+}
+
+if [ "$action" = pids ]; then
+  if [ $root = 1 ] && ip netns list | grep -qx "$netns\( .*\)\?"; then
+    ip netns pids "$netns"
+  elif holder_alive; then
+    pids_in "$(cat "$pidfile")"
+  fi
+  exit 0
+fi
+
 if [ "$action" = delete ]; then
   if [ $root = 1 ] && ip netns list | grep -qx "$netns\( .*\)\?"; then
+    end_processes ip netns pids "$netns"
     ip netns delete "$netns"
     echo "netns_shell.sh: deleted namespace $name" >&2
   elif holder_alive; then
+    end_processes pids_in "$(cat "$pidfile")"
     kill "$(cat "$pidfile")"
     rm -f "$pidfile"
     echo "netns_shell.sh: deleted namespace $name" >&2
@@ -71,6 +113,9 @@ if [ "$action" = delete ]; then
 fi
 
 # Create the namespace if it does not exist yet (idempotent; the loopback set-up is repeated).
+# The lock serialises terminals that start at the same moment.
+exec 9> "${TMPDIR:-/tmp}/dtpp-netns-$(id -u)-$name.lock"
+flock 9
 if [ $root = 1 ]; then
   ip netns list | grep -qx "$netns\( .*\)\?" || ip netns add "$netns"
   ip netns exec "$netns" sh -c "$setup_lo"
@@ -87,6 +132,7 @@ else
   fi
   enter=(nsenter --preserve-credentials -U -n -t "$(cat "$pidfile")")
 fi
+exec 9>&-
 
 export DTPP_IN_NETNS=1 DTPP_NETNS="$name" ROS_HOSTNAME=localhost
 export ROS_MASTER_URI=http://localhost:11311

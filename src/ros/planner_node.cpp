@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -333,7 +334,9 @@ struct PlannerNode::Impl {
       });
     } catch (const RuntimeStopped&) {
       const PlannerStop stop = *watchdog->stop();
-      if (stop.kind == PlannerStop::Kind::kSignal)
+      if (!ros::ok())  // ROS has shut the node down: rosconsole is gone, stderr is not
+        std::fprintf(stderr, "[ERROR] %s at step %d\n", stop.message.c_str(), rt->status().step);
+      else if (stop.kind == PlannerStop::Kind::kSignal)
         ROS_WARN("%s at step %d", stop.message.c_str(), rt->status().step);
       else
         ROS_ERROR("%s at step %d", stop.message.c_str(), rt->status().step);

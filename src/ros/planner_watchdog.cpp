@@ -20,7 +20,8 @@ extern "C" void onStopSignal(int sig) {
     (void)!write(STDERR_FILENO, msg, sizeof(msg) - 1);
     _exit(130);
   }
-  ros::requestShutdown();  // sets a flag; roscpp's own SIGINT handler does exactly this
+  // Nothing else: the planning loop sees the signal at its next wait and returns; roscpp shuts
+  // down when the process ends, so that the goodbye still reaches rosout.
 }
 
 std::string seconds(std::chrono::milliseconds d) {

@@ -26,8 +26,8 @@ struct PlannerStop {
 };
 
 /// Installs SIGINT and SIGTERM handlers (call instead of roscpp's: ros::init with
-/// ros::init_options::NoSigintHandler): the first signal requests a clean stop and
-/// ros::requestShutdown(), a second one ends the process at once with status 130.
+/// ros::init_options::NoSigintHandler): the first signal requests a clean stop (the node stays
+/// connected until it has said goodbye), a second one ends the process at once with status 130.
 void installStopSignalHandlers();
 /// The signal number received by those handlers, 0 if none.
 int stopSignalReceived();
