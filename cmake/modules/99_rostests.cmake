@@ -61,3 +61,25 @@ foreach(t ${ros_tests})
                         "cmake/modules/99_rostests.cmake: add dtpp_rostest(${name} <targets>)")
   endif()
 endforeach()
+
+# Shell tests: scripts whose JUnit result test/shell/junit_run.sh writes, so that
+# `catkin_make run_tests` (test.sh) counts them with the rest.
+#   team_by_hand  the README's hand-typed team in a named namespace (launch_scripts/netns_shell.sh)
+#   downstream    a catkin package using dtpp from the devel and the install space
+#   rosdep_keys   every package.xml key resolves offline on Debian 12 (rosdep/debian-bookworm.yaml)
+function(dtpp_shell_test name)
+  cmake_parse_arguments(ARG "" "" "COMMAND;DEPENDENCIES" ${ARGN})
+  set(xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/shell-${name}.xml)
+  catkin_run_tests_target(shell ${name} shell-${name}.xml
+    COMMAND bash ${PROJECT_SOURCE_DIR}/test/shell/junit_run.sh ${xml} ${name} ${ARG_COMMAND}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    DEPENDENCIES ${ARG_DEPENDENCIES})
+endfunction()
+get_filename_component(dtpp_workspace ${CATKIN_DEVEL_PREFIX} DIRECTORY)
+dtpp_shell_test(team_by_hand
+  COMMAND bash ${PROJECT_SOURCE_DIR}/test/shell/team_by_hand.sh ${CATKIN_DEVEL_PREFIX}
+  DEPENDENCIES planner_node kinematic_simulator_node step_checker)
+dtpp_shell_test(downstream
+  COMMAND bash ${PROJECT_SOURCE_DIR}/test/downstream/run_downstream_test.sh ${dtpp_workspace}
+  DEPENDENCIES ${DTPP_EXPORTED_LIBRARIES} dtpp_policy)
+dtpp_shell_test(rosdep_keys COMMAND bash ${PROJECT_SOURCE_DIR}/launch_scripts/rosdep_check.sh)
