@@ -3,10 +3,10 @@
 # paper scenario (fixed seed), dtpp_render draws a contact sheet of several steps of its trace.
 #   scripts/make_docs_images.sh [BIN_DIR]
 # BIN_DIR holds dtpp_run and dtpp_render (default: $DTPP_BIN, else the workspace of
-# launch_scripts/build.sh, build/ws/devel/lib/dtpp). Needs no display.
+# launch_scripts/build.sh: $(launch_scripts/workspace.sh)/devel/lib/dtpp). Needs no display.
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-bin=${1:-${DTPP_BIN:-$repo/build/ws/devel/lib/dtpp}}
+bin=${1:-${DTPP_BIN:-$("$repo/launch_scripts/workspace.sh")/devel/lib/dtpp}}
 for exe in dtpp_run dtpp_render; do
   if [ ! -x "$bin/$exe" ]; then
     echo "make_docs_images: $bin/$exe not found; build first (launch_scripts/build.sh) or pass BIN_DIR" >&2
