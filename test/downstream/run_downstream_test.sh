@@ -27,15 +27,20 @@ build_against() {
   local space=$1 dws=$tmp/ws_$(basename "$1")
   mkdir -p "$dws/src"
   cp -r "$here/dtpp_downstream_check" "$dws/src/"
-  env -i HOME="$HOME" PATH=/usr/bin:/bin bash -c "
+  local got=$tmp/got_$(basename "$space").txt
+  if ! env -i HOME="$HOME" PATH=/usr/bin:/bin bash -c "
     set -e
     source '$space/setup.bash'
     cd '$dws'
     catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 > build.log 2>&1 || { tail -n 40 build.log; exit 1; }
     source devel/setup.bash
     \"\$(catkin_find --first-only dtpp_downstream_check synthesize_policies)\" \
-      \"\$(rospack find dtpp)/$scenario_name\"" > "$tmp/got_$(basename "$space").txt"
-  if ! diff -u "$tmp/expected.txt" "$tmp/got_$(basename "$space").txt"; then
+      \"\$(rospack find dtpp)/$scenario_name\"" > "$got"; then
+    echo "downstream against $space: build or run failed:" >&2
+    cat "$got" >&2
+    return 1
+  fi
+  if ! diff -u "$tmp/expected.txt" "$got"; then
     echo "downstream against $space: values differ from dtpp_policy" >&2
     return 1
   fi
