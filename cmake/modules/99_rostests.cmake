@@ -70,8 +70,10 @@ endforeach()
 function(dtpp_shell_test name)
   cmake_parse_arguments(ARG "" "" "COMMAND;DEPENDENCIES" ${ARGN})
   set(xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/shell-${name}.xml)
+  # catkin's run_tests.py runs every COMMAND argument as a command of its own: one string.
+  string(REPLACE ";" " " command "${ARG_COMMAND}")
   catkin_run_tests_target(shell ${name} shell-${name}.xml
-    COMMAND bash ${PROJECT_SOURCE_DIR}/test/shell/junit_run.sh ${xml} ${name} ${ARG_COMMAND}
+    COMMAND "bash ${PROJECT_SOURCE_DIR}/test/shell/junit_run.sh ${xml} ${name} ${command}"
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     DEPENDENCIES ${ARG_DEPENDENCIES})
 endfunction()
