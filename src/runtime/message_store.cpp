@@ -116,6 +116,7 @@ void MessageStore::setDuties(std::function<void()> on_resend, std::function<void
 }
 
 void MessageStore::pollOnce(int ms) {
+  if (before_poll_) before_poll_();
   const auto start = clock_.now();
   transport_.poll(std::chrono::milliseconds(ms));
   const auto now = clock_.now();

@@ -52,6 +52,10 @@ PlannerRuntime::Impl::Impl(const Scenario& s, const Momdp& planning, const Momdp
       joint(planner, agents, opt.planner.local_resolution) {
   subscribe();
   store.setDuties([this] { republishPending(); }, [this] { heartbeat(); });
+  if (rt.stop_requested)
+    store.setBeforePoll([this] {
+      if (rt.stop_requested()) throw RuntimeStopped("stop requested");
+    });
 }
 
 void PlannerRuntime::Impl::subscribe() {

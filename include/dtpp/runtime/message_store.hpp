@@ -52,6 +52,8 @@ class MessageStore {
   // ---- waiting
   /// Extra duties: `on_resend` every resend period, `on_heartbeat` every heartbeat period.
   void setDuties(std::function<void()> on_resend, std::function<void()> on_heartbeat);
+  /// Called before every poll; it may throw to leave the wait (RuntimeStopped on Ctrl-C).
+  void setBeforePoll(std::function<void()> before_poll) { before_poll_ = std::move(before_poll); }
   /// One poll of at most `ms` with the periodic duties.
   void pollOnce(int ms);
   /// Seconds this robot has spent waiting in pollOnce.
@@ -92,7 +94,7 @@ class MessageStore {
   std::map<std::pair<Time, AgentId>, ReadyMessage> readys_;
   std::map<std::tuple<int, Time, int>, std::function<void()>> history_;
   std::function<void()> latest_;
-  std::function<void()> on_resend_, on_heartbeat_;
+  std::function<void()> on_resend_, on_heartbeat_, before_poll_;
   RuntimeClock::TimePoint next_resend_, next_heartbeat_;
   double waited_ = 0.0;
 };

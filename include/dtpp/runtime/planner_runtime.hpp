@@ -98,6 +98,9 @@ struct RuntimeOptions {
   /// Source of every timeout and period; nullptr: the steady clock. A test clock
   /// (ManualRuntimeClock) lets a test drive time.
   std::shared_ptr<RuntimeClock> clock;
+  /// Asked before every wait of run() (about every millisecond while waiting); true ends run()
+  /// with RuntimeStopped, e.g. on Ctrl-C or a lost ROS master in planner_node. Empty: never.
+  std::function<bool()> stop_requested;
 };
 
 /// What one robot decided at one step (compared against dtpp_run by the tests).
@@ -135,6 +138,11 @@ class TeamTimeout : public std::runtime_error {
 };
 /// The team has dropped this robot (it was considered gone) and rejoin_on_exclusion is off.
 class TeamExcluded : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+/// RuntimeOptions::stop_requested returned true: run() was left at a wait, the team not told.
+class RuntimeStopped : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
