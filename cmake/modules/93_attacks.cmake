@@ -12,8 +12,4 @@ add_executable(attack_node EXCLUDE_FROM_ALL ${PROJECT_SOURCE_DIR}/test/attacks/a
 target_link_libraries(attack_node dtpp_ros)
 add_dependencies(attack_node ${PROJECT_NAME}_generate_messages_cpp)
 add_dependencies(tests attack_node)
-
-file(GLOB attack_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/attacks/attack_*.test)
-foreach(t ${attack_tests})
-  add_rostest(${t} DEPENDENCIES attack_node fault_checker planner_node kinematic_simulator_node)
-endforeach()
+# The attack rostests are registered in 99_rostests.cmake (the one list).

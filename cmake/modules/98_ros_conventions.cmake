@@ -13,13 +13,4 @@ install(DIRECTORY urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 dtpp_gtests(DIR test/ros_conventions LIBS dtpp_ros)
 
-if(CATKIN_ENABLE_TESTING)
-  find_package(rostest REQUIRED)
-  add_rostest(${PROJECT_SOURCE_DIR}/test/ros_conventions/rviz_screenshot.test
-              DEPENDENCIES planner_node kinematic_simulator_node)
-  set(two_teams_deps planner_node kinematic_simulator_node)
-  add_rostest(${PROJECT_SOURCE_DIR}/test/ros_conventions/two_teams.test
-              DEPENDENCIES ${two_teams_deps} dtpp_run)
-  add_rostest(${PROJECT_SOURCE_DIR}/test/ros_conventions/launch_finish.test
-              DEPENDENCIES planner_node kinematic_simulator_node)
-endif()
+# Its rostests are registered in 99_rostests.cmake (the one list).

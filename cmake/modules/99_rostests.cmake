@@ -1,4 +1,4 @@
-# The one list of rostests (test/ros/*.test) with the executables each one runs, and the checks
+# The one list of rostests (test/{ros,attacks,ros_conventions}/*.test) with the executables each one runs, and the checks
 # that tie the ROS layer together: every src/ros/*.cpp belongs to one library of
 # dtpp_ros_library(), and dtpp_ros (tests and checkers) links them all. Runs last, after every
 # fragment has defined its targets.
@@ -23,7 +23,7 @@ if(NOT CATKIN_ENABLE_TESTING)
 endif()
 find_package(rostest REQUIRED)
 
-# dtpp_rostest(file.test target...): registers test/ros/file.test; the targets are built first.
+# dtpp_rostest(dir/file.test target...): registers test/dir/file.test; the targets are built first.
 # A test whose targets do not exist (fragments left out with DTPP_MODULES) is skipped.
 set(dtpp_rostests_listed)
 macro(dtpp_rostest name)
@@ -37,27 +37,37 @@ macro(dtpp_rostest name)
   if(missing)
     message(STATUS "rostest ${name} skipped: no target ${missing}")
   else()
-    add_rostest(${PROJECT_SOURCE_DIR}/test/ros/${name} DEPENDENCIES ${ARGN})
+    add_rostest(${PROJECT_SOURCE_DIR}/test/${name} DEPENDENCIES ${ARGN})
   endif()
 endmacro()
 
 set(team planner_node kinematic_simulator_node)
 set(py_msgs ${PROJECT_NAME}_generate_messages_py)  # scripts/*.py import the generated messages
-dtpp_rostest(turtlebot_decentralized.test ${team} step_checker)
-dtpp_rostest(three_robots_lossy.test ${team} step_checker)
-dtpp_rostest(faults_kill.test ${team} fault_checker)
-dtpp_rostest(faults_rejoin.test ${team} fault_checker)
-dtpp_rostest(faults_fuzz.test ${team} fault_checker fuzz_node)
-dtpp_rostest(faults_external_tasks.test ${team} fault_checker ${py_msgs})
-dtpp_rostest(planner_markers.test ${team} marker_checker)
-dtpp_rostest(segway_physics.test planner_node simulator_node physics_checker)
-dtpp_rostest(snapshot.test snapshot_node trace_player snapshot_checker)
+dtpp_rostest(ros/turtlebot_decentralized.test ${team} step_checker)
+dtpp_rostest(ros/three_robots_lossy.test ${team} step_checker)
+dtpp_rostest(ros/faults_kill.test ${team} fault_checker)
+dtpp_rostest(ros/faults_rejoin.test ${team} fault_checker)
+dtpp_rostest(ros/faults_fuzz.test ${team} fault_checker fuzz_node)
+dtpp_rostest(ros/faults_external_tasks.test ${team} fault_checker ${py_msgs})
+dtpp_rostest(ros/planner_markers.test ${team} marker_checker)
+dtpp_rostest(ros/segway_physics.test planner_node simulator_node physics_checker)
+dtpp_rostest(ros/snapshot.test snapshot_node trace_player snapshot_checker)
+# Issue 13 attack suite: keyed planners against an outsider on the multicast group (93_attacks).
+set(attack attack_node fault_checker ${team})
+foreach(name crash_pair flood forge fragment_fuzz replay replay_dead)
+  dtpp_rostest(attacks/attack_${name}.test ${attack})
+endforeach()
+# ROS conventions and rviz (98_ros_conventions).
+dtpp_rostest(ros_conventions/rviz_screenshot.test ${team})
+dtpp_rostest(ros_conventions/two_teams.test ${team} dtpp_run)
+dtpp_rostest(ros_conventions/launch_finish.test ${team})
 
-file(GLOB ros_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/ros/*.test)
-foreach(t ${ros_tests})
-  get_filename_component(name ${t} NAME)
+file(GLOB ros_tests CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/test
+     ${PROJECT_SOURCE_DIR}/test/ros/*.test ${PROJECT_SOURCE_DIR}/test/attacks/*.test
+     ${PROJECT_SOURCE_DIR}/test/ros_conventions/*.test)
+foreach(name ${ros_tests})
   if(NOT name IN_LIST dtpp_rostests_listed)
-    message(FATAL_ERROR "test/ros/${name} is not in the rostest list of "
+    message(FATAL_ERROR "test/${name} is not in the rostest list of "
                         "cmake/modules/99_rostests.cmake: add dtpp_rostest(${name} <targets>)")
   endif()
 endforeach()
