@@ -65,7 +65,10 @@ struct PlannerRuntime::Impl {
   std::variant<AllocationResult, StepInterrupt> allocate(Time t, const std::set<AgentId>& v,
                                                          const AllocationProblem& problem);
   std::variant<std::optional<AgentId>, StepInterrupt> ready(Time t, const std::set<AgentId>& v);
+  /// Step 6; a ProtocolViolation of Loc_res is counted and answered with our own action.
   ActionId act(Time t, const Assignment& a, int* held);
+  ActionId resolveAction(Time t, const Assignment& a, int* held);
+  ActionId ownActionHeldBack(const Assignment& a, int* held);
   RobotArrival execute(Time t, ActionId a);
   void finish(Time done, const Cell& cell);
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "dtpp/core/error.hpp"
 #include "dtpp/core/expected_reward.hpp"
 #include "dtpp/runtime/hold_back.hpp"
 #include "planner_runtime_impl.hpp"
@@ -180,6 +181,7 @@ std::variant<AllocationResult, StepInterrupt> PlannerRuntime::Impl::allocate(
     for (AgentId a : v) all[a] = *store.batch(t, round, a);
     agent.receive(all);
   }
+  countViolations(agent.violations());
   return agent.result();
 }
 
@@ -207,14 +209,29 @@ std::variant<std::optional<AgentId>, StepInterrupt> PlannerRuntime::Impl::ready(
 // 6. Our action: alone, or in a component resolved by its lowest live member (whose joint action
 // we take when its inputs match ours; else we compute it ourselves: Loc_res is deterministic).
 ActionId PlannerRuntime::Impl::act(Time t, const Assignment& a, int* held) {
+  try {
+    return resolveAction(t, a, held);
+  } catch (const ProtocolViolation&) {
+    // Loc_res rejected what the members reported (e.g. two robots in one cell): our own action,
+    // held back from every occupied cell.
+    countViolations(1);
+    return ownActionHeldBack(a, held);
+  }
+}
+
+// Our policy action, held back from every cell a robot stays in (no local resolution).
+ActionId PlannerRuntime::Impl::ownActionHeldBack(const Assignment& a, int* held) {
+  const PlanningCells pc = state.planningCells();
+  std::map<AgentId, ActionId> mine_only{{self, joint.ownAction(state, a, self)}};
+  *held = holdBackMoves(state.scenario().world, pc.cells, pc.frozen, mine_only);
+  return mine_only.at(self);
+}
+
+ActionId PlannerRuntime::Impl::resolveAction(Time t, const Assignment& a, int* held) {
   *held = 0;
+  if (!joint.localResolution()) return ownActionHeldBack(a, held);
   const ActionId own = joint.ownAction(state, a, self);
   const PlanningCells pc = state.planningCells();
-  if (!joint.localResolution()) {
-    std::map<AgentId, ActionId> mine_only{{self, own}};
-    *held = holdBackMoves(state.scenario().world, pc.cells, pc.frozen, mine_only);
-    return mine_only.at(self);
-  }
   for (const auto& component : joint.components(state, pc)) {
     if (!contains(component, self)) continue;
     if (component.size() < 2) return own;

@@ -32,4 +32,11 @@ class ModelError : public std::logic_error {
   using std::logic_error::logic_error;
 };
 
+/// A peer's message broke a rule of the protocol that only the receiving algorithm can check
+/// (e.g. a max-sum message for a task the receiver is no candidate of). Receivers count and drop
+/// the message; an honest process never aborts on what another one sent.
+struct ProtocolViolation : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace dtpp

@@ -70,21 +70,21 @@ struct RuntimeOptions {
   /// A member silent this long (own waiting time; heartbeats count) is considered gone.
   std::chrono::milliseconds member_timeout{10000};
   /// Same for a member never heard from at all (start-up of the team).
-  std::chrono::milliseconds startup_timeout{60000};
+  std::chrono::milliseconds startup_timeout{120000};
   /// 0: no heartbeats from the runtime (e.g. a separate heartbeat thread sends them).
   std::chrono::milliseconds heartbeat_period{100};
-  StartMode start = StartMode::kFresh;
+  StartMode start = StartMode::kAuto;
   std::chrono::milliseconds join_listen{1000};
   std::chrono::milliseconds join_period{200};  ///< JOIN re-sent this often until admitted
   /// 0: wait forever for admission; else throw TeamTimeout after this long.
   std::chrono::milliseconds join_timeout{0};
   /// On exclusion (the team considered this robot gone): rejoin instead of throwing TeamExcluded.
-  bool rejoin_on_exclusion = false;
+  bool rejoin_on_exclusion = true;
   /// Tasks come from offerTask() (ROS task topic) instead of the scenario's list and generator.
   bool external_tasks = false;
   /// External tasks: before step 0 the relay waits up to this long for a first offered task and
   /// then task_settle more, so that tasks starting at 0 join at 0.
-  std::chrono::milliseconds external_start_wait{0};
+  std::chrono::milliseconds external_start_wait{10000};
   std::chrono::milliseconds task_settle{500};
   /// Joining: the robot's current cell (odometry); nullopt while unknown. Required to join.
   std::function<std::optional<Cell>()> current_cell;

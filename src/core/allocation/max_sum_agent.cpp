@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "dtpp/core/error.hpp"
+
 namespace dtpp {
 
 std::optional<AgentId> factorHost(const FactorGraph& graph, int k) {
@@ -56,11 +58,26 @@ void MaxSumAgent::record(int iteration, const std::map<AgentId, MaxSumRound>& ba
     const auto& d = batches.at(graph_.agentId(a)).decision;
     choice[a] = d ? graph_.taskIndex(*d) : -1;
   }
-  const double value = graph_.value(choice);
+  double value = 0.0;
+  try {
+    value = graph_.value(choice);
+  } catch (const ProtocolViolation&) {
+    ++violations_;  // a peer's decision outside its options: this iteration does not count
+    return;
+  }
   if (!params_.anytime || value > best_value_) {
     best_value_ = value;
     best_ = choice;
     best_iteration_ = iteration;
+  }
+}
+
+template <typename Node, typename Message>
+void MaxSumAgent::deliver(Node& node, const Message& m) {
+  try {
+    node.receive(m);
+  } catch (const ProtocolViolation&) {
+    ++violations_;  // dropped
   }
 }
 
@@ -72,7 +89,7 @@ void MaxSumAgent::receive(const std::map<AgentId, MaxSumRound>& batches) {
       for (const auto& [sender, batch] : batches)
         for (const QMessage& q : batch.q) {
           auto f = factors_.find(q.task);
-          if (f != factors_.end()) f->second.receive(q);
+          if (f != factors_.end()) deliver(f->second, q);
         }
       q_changed_ = anyChanged(batches);
       // Round R: the hosted factors' r messages.
@@ -86,7 +103,7 @@ void MaxSumAgent::receive(const std::map<AgentId, MaxSumRound>& batches) {
     case MaxSumPhase::kR: {
       for (const auto& [sender, batch] : batches)
         for (const RMessage& r : batch.r)
-          if (r.agent == self_) variable_.receive(r);
+          if (r.agent == self_) deliver(variable_, r);
       decision_ = variable_.decide();
       const bool converged = !q_changed_ && !anyChanged(batches);
       if (converged) status_ = AllocationStatus::Converged;

@@ -61,13 +61,7 @@ class LineReader {
   std::string where_;
 };
 
-TraceRecord parseRecord(const json& j, const LineReader& r, int line) {
-  TraceRecord rec;
-  rec.line = line;
-  if (!j.is_object()) r.fail("(line)", j, "must be a JSON object");
-  rec.t = r.asInt(r.require(j, "t", ""), "t");
-  if (rec.t < 0) r.fail("t", j["t"], "must be >= 0");
-
+void parseRobots(const json& j, const LineReader& r, TraceRecord& rec) {
   const json& robots = r.asArray(r.require(j, "robots", ""), "robots");
   for (size_t i = 0; i < robots.size(); ++i) {
     const std::string p = LineReader::at("robots", i);
@@ -89,7 +83,9 @@ TraceRecord parseRecord(const json& j, const LineReader& r, int line) {
       if (other.id == rb.id) r.fail(p + ".id", o["id"], "duplicate robot id");
     rec.robots.push_back(rb);
   }
+}
 
+void parseTasks(const json& j, const LineReader& r, TraceRecord& rec) {
   if (const json* tasks = r.optional(j, "tasks")) {
     r.asArray(*tasks, "tasks");
     for (size_t i = 0; i < tasks->size(); ++i) {
@@ -125,6 +121,17 @@ TraceRecord parseRecord(const json& j, const LineReader& r, int line) {
       rec.tasks.push_back(std::move(t));
     }
   }
+}
+
+TraceRecord parseRecord(const json& j, const LineReader& r, int line) {
+  TraceRecord rec;
+  rec.line = line;
+  if (!j.is_object()) r.fail("(line)", j, "must be a JSON object");
+  rec.t = r.asInt(r.require(j, "t", ""), "t");
+  if (rec.t < 0) r.fail("t", j["t"], "must be >= 0");
+
+  parseRobots(j, r, rec);
+  parseTasks(j, r, rec);
 
   const json& belief = r.asArray(r.require(j, "belief", ""), "belief");
   for (size_t i = 0; i < belief.size(); ++i) {

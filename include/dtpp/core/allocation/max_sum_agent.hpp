@@ -51,10 +51,14 @@ class MaxSumAgent {
   bool done() const { return done_; }
   /// Valid once done(); the same on every agent.
   AllocationResult result() const;
+  /// Peer messages dropped because a node rejected them (ProtocolViolation).
+  int violations() const { return violations_; }
 
  private:
   void startIteration();
   void record(int iteration, const std::map<AgentId, MaxSumRound>& batches);
+  template <typename Node, typename Message>
+  void deliver(Node& node, const Message& m);
 
   const FactorGraph& graph_;
   AgentId self_;
@@ -70,6 +74,7 @@ class MaxSumAgent {
   FactorGraph::Choice best_;
   double best_value_ = -std::numeric_limits<double>::infinity();
   int best_iteration_ = 0;
+  int violations_ = 0;
 };
 
 }  // namespace dtpp
