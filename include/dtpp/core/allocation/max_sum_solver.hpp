@@ -1,11 +1,9 @@
 #pragma once
-// Synchronous in-process driver for max-sum task allocation (paper Algorithm 2). It owns one
-// VariableNode per agent and one FactorNode per task and runs them on an explicit schedule:
-//   per iteration: every variable node (ascending agent id) computes its q messages, which are
-//   delivered; then every factor node (ascending task id) computes its r messages, which are
-//   delivered; then every variable node decides (eq. for m^i*).
-// Nodes only see messages, so running the same nodes in other processes with the same schedule
-// (all q, then all r, per iteration) reproduces this driver's messages bit for bit.
+// Synchronous in-process driver for max-sum task allocation (paper Algorithm 2): one MaxSumAgent
+// per agent (its variable node and the factor nodes it hosts, max_sum_agent.hpp), every round
+// delivered to every agent: per iteration all q messages, then all r messages, then the
+// decisions (eq. for m^i*). The decentralized runtime runs the same agents in other processes,
+// so it reproduces this driver's result bit for bit by construction.
 
 #include "dtpp/core/allocation/allocation_result.hpp"
 #include "dtpp/core/allocation/factor_graph.hpp"
