@@ -22,12 +22,6 @@ int agentIndexOrThrow(const FactorGraph& graph, AgentId self) {
   return me;
 }
 
-bool anyChanged(const std::map<AgentId, MaxSumRound>& batches) {
-  for (const auto& [id, b] : batches)
-    if (b.changed) return true;
-  return false;
-}
-
 }  // namespace
 
 MaxSumAgent::MaxSumAgent(const FactorGraph& graph, AgentId self, const MaxSumParams& params)
@@ -52,10 +46,11 @@ void MaxSumAgent::startIteration() {
 }
 
 // The anytime rule on the decisions of iteration `iteration`: keep the first best.
-void MaxSumAgent::record(int iteration, const std::map<AgentId, MaxSumRound>& batches) {
+void MaxSumAgent::record(int iteration, const std::vector<std::optional<TaskId>>* decisions) {
+  if (!decisions) return;
   FactorGraph::Choice choice(graph_.numAgents(), -1);
   for (int a = 0; a < graph_.numAgents(); ++a) {
-    const auto& d = batches.at(graph_.agentId(a)).decision;
+    const auto& d = (*decisions)[a];
     choice[a] = d ? graph_.taskIndex(*d) : -1;
   }
   double value = 0.0;
@@ -73,7 +68,7 @@ void MaxSumAgent::record(int iteration, const std::map<AgentId, MaxSumRound>& ba
 }
 
 template <typename Node, typename Message>
-void MaxSumAgent::deliver(Node& node, const Message& m) {
+void MaxSumAgent::deliverTo(Node& node, const Message& m) {
   try {
     node.receive(m);
   } catch (const ProtocolViolation&) {
@@ -81,17 +76,38 @@ void MaxSumAgent::deliver(Node& node, const Message& m) {
   }
 }
 
+void MaxSumAgent::deliver(const QMessage& q) {
+  if (out_.phase != MaxSumPhase::kQ) return;
+  auto f = factors_.find(q.task);
+  if (f != factors_.end()) deliverTo(f->second, q);
+}
+
+void MaxSumAgent::deliver(const RMessage& r) {
+  if (out_.phase == MaxSumPhase::kR && r.agent == self_) deliverTo(variable_, r);
+}
+
 void MaxSumAgent::receive(const std::map<AgentId, MaxSumRound>& batches) {
   if (done_) return;
+  bool any_changed = false;
+  std::vector<std::optional<TaskId>> decisions(graph_.numAgents());
+  for (int a = 0; a < graph_.numAgents(); ++a) {
+    const MaxSumRound& b = batches.at(graph_.agentId(a));
+    decisions[a] = b.decision;
+  }
+  for (const auto& [sender, batch] : batches) {
+    any_changed = any_changed || batch.changed;
+    for (const QMessage& q : batch.q) deliver(q);
+    for (const RMessage& r : batch.r) deliver(r);
+  }
+  endRound(any_changed, &decisions);
+}
+
+void MaxSumAgent::endRound(bool any_changed, const std::vector<std::optional<TaskId>>* decisions) {
+  if (done_) return;
   switch (out_.phase) {
-    case MaxSumPhase::kQ: {
-      if (iteration_ > 1) record(iteration_ - 1, batches);
-      for (const auto& [sender, batch] : batches)
-        for (const QMessage& q : batch.q) {
-          auto f = factors_.find(q.task);
-          if (f != factors_.end()) deliver(f->second, q);
-        }
-      q_changed_ = anyChanged(batches);
+    case MaxSumPhase::kQ:
+      if (iteration_ > 1) record(iteration_ - 1, decisions);
+      q_changed_ = any_changed;
       // Round R: the hosted factors' r messages.
       out_ = MaxSumRound{MaxSumPhase::kR, iteration_, false, std::nullopt, {}, {}};
       for (auto& [task, factor] : factors_) {
@@ -99,23 +115,18 @@ void MaxSumAgent::receive(const std::map<AgentId, MaxSumRound>& batches) {
         out_.changed = out_.changed || factor.lastChange() > params_.tolerance;
       }
       break;
-    }
     case MaxSumPhase::kR: {
-      for (const auto& [sender, batch] : batches)
-        for (const RMessage& r : batch.r)
-          if (r.agent == self_) deliver(variable_, r);
       decision_ = variable_.decide();
-      const bool converged = !q_changed_ && !anyChanged(batches);
+      const bool converged = !q_changed_ && !any_changed;
       if (converged) status_ = AllocationStatus::Converged;
-      if (converged || iteration_ == params_.max_iterations) {
+      if (converged || iteration_ == params_.max_iterations)
         out_ = MaxSumRound{MaxSumPhase::kDecision, iteration_, false, decision_, {}, {}};
-      } else {
+      else
         startIteration();
-      }
       break;
     }
     case MaxSumPhase::kDecision:
-      record(iteration_, batches);
+      record(iteration_, decisions);
       done_ = true;
       break;
   }

@@ -23,10 +23,12 @@ AllocationResult MaxSumSolver::solve(const AllocationProblem& problem) const {
   return solve(FactorGraph(problem));
 }
 
-// Every agent's MaxSumAgent over an in-process exchange: each round, every agent receives every
-// agent's batch (it reads only the messages addressed to its own nodes).
+// Every agent's MaxSumAgent over an in-process exchange: each round's messages are routed to
+// the agent hosting their receiver, and the first agent alone tracks the anytime choice (every
+// agent would compute the same one).
 AllocationResult MaxSumSolver::solve(const FactorGraph& graph) const {
-  if (graph.numAgents() == 0) {  // nothing to decide: converged at once
+  const int n = graph.numAgents();
+  if (n == 0) {  // nothing to decide: converged at once
     AllocationResult result;
     result.status = AllocationStatus::Converged;
     result.iterations = 1;
@@ -35,12 +37,22 @@ AllocationResult MaxSumSolver::solve(const FactorGraph& graph) const {
     return result;
   }
   std::vector<MaxSumAgent> agents;
-  agents.reserve(graph.numAgents());
-  for (int a = 0; a < graph.numAgents(); ++a) agents.emplace_back(graph, graph.agentId(a), params_);
-  std::map<AgentId, MaxSumRound> batches;
+  agents.reserve(n);
+  for (int a = 0; a < n; ++a) agents.emplace_back(graph, graph.agentId(a), params_);
+  std::vector<int> host(graph.numTasks(), -1);  // agent index hosting factor k
+  for (int k = 0; k < graph.numTasks(); ++k)
+    if (const auto h = factorHost(graph, k)) host[k] = graph.agentIndex(*h);
+  std::vector<std::optional<TaskId>> decisions(n);
   while (!agents.front().done()) {
-    for (int a = 0; a < graph.numAgents(); ++a) batches[graph.agentId(a)] = agents[a].outgoing();
-    for (MaxSumAgent& agent : agents) agent.receive(batches);
+    bool any_changed = false;
+    for (int a = 0; a < n; ++a) {
+      const MaxSumRound& out = agents[a].outgoing();
+      any_changed = any_changed || out.changed;
+      decisions[a] = out.decision;
+      for (const QMessage& q : out.q) agents[host[graph.taskIndex(q.task)]].deliver(q);
+      for (const RMessage& r : out.r) agents[graph.agentIndex(r.agent)].deliver(r);
+    }
+    for (int a = 0; a < n; ++a) agents[a].endRound(any_changed, a == 0 ? &decisions : nullptr);
   }
   return agents.front().result();
 }

@@ -48,6 +48,14 @@ class MaxSumAgent {
   /// Every agent's batch of the current round (ours included); messages addressed to other
   /// agents are ignored. Moves to the next round.
   void receive(const std::map<AgentId, MaxSumRound>& batches);
+
+  /// The same in parts, for a driver that routes the messages itself (MaxSumSolver): the
+  /// round's messages addressed to this agent's nodes, then endRound() with every agent's
+  /// "changed" flag or-ed and the decisions by agent index (nullptr: do not track the anytime
+  /// choice here; result() is then not meaningful).
+  void deliver(const QMessage& q);
+  void deliver(const RMessage& r);
+  void endRound(bool any_changed, const std::vector<std::optional<TaskId>>* decisions);
   bool done() const { return done_; }
   /// Valid once done(); the same on every agent.
   AllocationResult result() const;
@@ -56,9 +64,9 @@ class MaxSumAgent {
 
  private:
   void startIteration();
-  void record(int iteration, const std::map<AgentId, MaxSumRound>& batches);
+  void record(int iteration, const std::vector<std::optional<TaskId>>* decisions);
   template <typename Node, typename Message>
-  void deliver(Node& node, const Message& m);
+  void deliverTo(Node& node, const Message& m);
 
   const FactorGraph& graph_;
   AgentId self_;
