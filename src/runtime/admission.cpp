@@ -85,12 +85,11 @@ Time Joiner::join(Time total_steps, RuntimeTeamState& state, Assignment& assignm
   auto next_join = clock.now();
   while (true) {
     if (options_.join_timeout.count() > 0 && clock.now() - start > options_.join_timeout)
-      throw TeamTimeout(
-          "robot " + std::to_string(self_) + " was not admitted within " +
-          std::to_string(
-              std::chrono::duration_cast<std::chrono::milliseconds>(options_.join_timeout)
-                  .count()) +
-          " ms");
+      throw TeamTimeout("robot " + std::to_string(self_) + " was not admitted within " +
+                        std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(
+                                           options_.join_timeout)
+                                           .count()) +
+                        " ms");
     if (clock.now() >= next_join) {
       const std::optional<Cell> cell =
           options_.current_cell ? options_.current_cell() : std::nullopt;

@@ -119,8 +119,7 @@ std::vector<std::vector<AgentId>> JointActions::components(const RuntimeTeamStat
 }
 
 std::map<AgentId, ActionId> JointActions::resolveJoint(const RuntimeTeamState& s,
-                                                       const PlanningCells& pc,
-                                                       const Assignment& a,
+                                                       const PlanningCells& pc, const Assignment& a,
                                                        const std::vector<AgentId>& component,
                                                        int* held) const {
   const auto joint =
@@ -132,8 +131,7 @@ std::map<AgentId, ActionId> JointActions::resolveJoint(const RuntimeTeamState& s
   return actions;
 }
 
-ActionId JointActions::ownAction(const RuntimeTeamState& s, const Assignment& a,
-                                 AgentId d) const {
+ActionId JointActions::ownAction(const RuntimeTeamState& s, const Assignment& a, AgentId d) const {
   return planner_.policyAction(s.time(), s.cells().at(d), s.belief(), s.book().tasks(),
                                commitmentOf(a, d));
 }

@@ -67,14 +67,15 @@ std::set<AgentId> Membership::initialProposal(const std::optional<AgentId>& admi
 }
 
 StepInterrupt Membership::dropped(AgentId by, Time t) const {
-  return {StepInterrupt::Kind::kExcluded, {},
-          "robot " + std::to_string(by) + " dropped robot " + std::to_string(self_) +
-              " at step " + std::to_string(t)};
+  return {StepInterrupt::Kind::kExcluded,
+          {},
+          "robot " + std::to_string(by) + " dropped robot " + std::to_string(self_) + " at step " +
+              std::to_string(t)};
 }
 
 std::variant<std::set<AgentId>, StepInterrupt> Membership::barrier(Time t,
-                                                                    std::set<AgentId> proposal,
-                                                                    BarrierMessage mine) {
+                                                                   std::set<AgentId> proposal,
+                                                                   BarrierMessage mine) {
   auto publishProposal = [&] {
     mine.members.assign(proposal.begin(), proposal.end());
     store_.put(mine);
@@ -139,7 +140,8 @@ std::optional<StepInterrupt> Membership::checkRestart(Time t, const std::set<Age
 std::optional<StepInterrupt> Membership::checkMovedOn(Time t, const std::set<AgentId>& v) const {
   for (AgentId m : v)
     if (m != self_ && store_.barrier(t + 1, m))
-      return StepInterrupt{StepInterrupt::Kind::kExcluded, {},
+      return StepInterrupt{StepInterrupt::Kind::kExcluded,
+                           {},
                            "robot " + std::to_string(m) + " committed step " + std::to_string(t) +
                                " without robot " + std::to_string(self_)};
   return std::nullopt;

@@ -6,7 +6,8 @@ namespace {
 
 template <typename Store, typename Drop>
 void eraseIf(Store& store, Drop drop) {
-  for (auto it = store.begin(); it != store.end();) it = drop(it->first) ? store.erase(it) : std::next(it);
+  for (auto it = store.begin(); it != store.end();)
+    it = drop(it->first) ? store.erase(it) : std::next(it);
 }
 
 }  // namespace

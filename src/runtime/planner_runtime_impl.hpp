@@ -58,9 +58,9 @@ struct PlannerRuntime::Impl {
             const std::function<void(const RuntimeStepRecord&)>& on_step, std::string* excluded);
   BarrierMessage barrierEvidence(Time t, const StepEvidence& last) const;
   std::variant<StepAgreement, StepInterrupt> attempt(Time t, const std::set<AgentId>& proposal,
-                                                      const BarrierMessage& evidence,
-                                                      const RuntimeTeamState& snapshot,
-                                                      RuntimeStepRecord& rec);
+                                                     const BarrierMessage& evidence,
+                                                     const RuntimeTeamState& snapshot,
+                                                     RuntimeStepRecord& rec);
   void commit(Time t, const StepAgreement& agreed, RuntimeStepRecord& rec);
   std::variant<AllocationResult, StepInterrupt> allocate(Time t, const std::set<AgentId>& v,
                                                          const AllocationProblem& problem);
@@ -91,8 +91,8 @@ struct PlannerRuntime::Impl {
   TeamPlanner planner;
   JointActions joint;
 
-  Assignment assignment;               // of the last committed step
-  std::optional<AgentId> admit_next;   // joiner admitted for the next step
+  Assignment assignment;              // of the last committed step
+  std::optional<AgentId> admit_next;  // joiner admitted for the next step
   Time cur = 0;
   Time total_steps = 0;
   bool fresh_join = false;  // the step in progress is our first since (re)joining

@@ -24,7 +24,8 @@ std::int64_t RuntimeTeamState::stateDigest() const {
   Digest64 d;
   d.addInt(time());
   for (int e = 0; e < belief().size(); ++e) d.addDouble(belief()[e]);
-  for (const auto& [id, c] : cells()) d.addInt(id).addInt(c.x).addInt(c.y).addInt(alive().count(id));
+  for (const auto& [id, c] : cells())
+    d.addInt(id).addInt(c.x).addInt(c.y).addInt(alive().count(id));
   for (const auto& [id, possible] : departed()) {
     d.addInt(id).addInt(static_cast<std::int64_t>(possible.size()));
     for (const Cell& c : possible) d.addInt(c.x).addInt(c.y);

@@ -126,22 +126,23 @@ void TeamWire::subscribe(TeamHandlers h) {
   const AgentId self = self_;
   subscribeAccepted<dtpp_lcm::barrier_t>(transport_, h, [h](const dtpp_lcm::barrier_t& m) {
     if (!h.barrier) return;
-    BarrierMessage b{m.step,        m.header.sender,  fromWire(m.cell),
-                     m.action,      m.observation,    m.task_digest,
-                     m.belief_digest, {m.members.begin(), m.members.end()}};
+    BarrierMessage b{
+        m.step,        m.header.sender, fromWire(m.cell), m.action,
+        m.observation, m.task_digest,   m.belief_digest,  {m.members.begin(), m.members.end()}};
     h.barrier(peerOf(m.header), b);
   });
-  subscribeAccepted<dtpp_lcm::maxsum_batch_t>(
-      transport_, h, [h, self](const dtpp_lcm::maxsum_batch_t& m) {
-        if (h.max_sum)
-          h.max_sum(peerOf(m.header),
-                    {m.step, m.header.sender, fromWire(m, m.header.sender, self)});
-      });
+  subscribeAccepted<
+      dtpp_lcm::maxsum_batch_t>(transport_, h, [h, self](const dtpp_lcm::maxsum_batch_t& m) {
+    if (h.max_sum)
+      h.max_sum(peerOf(m.header), {m.step, m.header.sender, fromWire(m, m.header.sender, self)});
+  });
   subscribeAccepted<dtpp_lcm::resolution_t>(transport_, h, [h](const dtpp_lcm::resolution_t& m) {
     if (h.resolution)
-      h.resolution(peerOf(m.header),
-                   {m.step, m.host, m.input_digest, {m.members.begin(), m.members.end()},
-                    {m.actions.begin(), m.actions.end()}});
+      h.resolution(peerOf(m.header), {m.step,
+                                      m.host,
+                                      m.input_digest,
+                                      {m.members.begin(), m.members.end()},
+                                      {m.actions.begin(), m.actions.end()}});
   });
   subscribeAccepted<dtpp_lcm::heartbeat_t>(transport_, h, [h](const dtpp_lcm::heartbeat_t& m) {
     if (h.heartbeat) h.heartbeat(peerOf(m.header), {m.step, m.phase, fromWire(m.cell)});
@@ -152,19 +153,19 @@ void TeamWire::subscribe(TeamHandlers h) {
     if (m.cell_known == 1) j.cell = fromWire(m.cell);
     h.join(peerOf(m.header), j);
   });
-  subscribeAccepted<dtpp_lcm::task_announce_t>(
-      transport_, h, [h](const dtpp_lcm::task_announce_t& m) {
-        if (!h.announcement) return;
-        TaskAnnouncement a{m.step, {}};
-        for (const auto& wire : m.tasks) a.tasks.push_back(fromLcmTask(wire));
-        h.announcement(peerOf(m.header), a);
-      });
-  transport_.subscribe<dtpp_lcm::state_transfer_t>(
-      [h, self](const dtpp_lcm::state_transfer_t& m) {
-        if (m.receiver == self && h.transfer) h.transfer(m);
-      });
-  subscribeAccepted<dtpp_lcm::ack_t>(transport_, h,
-                                     [h, self](const dtpp_lcm::ack_t& m) { dispatchAck(m, self, h); });
+  subscribeAccepted<dtpp_lcm::task_announce_t>(transport_, h,
+                                               [h](const dtpp_lcm::task_announce_t& m) {
+                                                 if (!h.announcement) return;
+                                                 TaskAnnouncement a{m.step, {}};
+                                                 for (const auto& wire : m.tasks)
+                                                   a.tasks.push_back(fromLcmTask(wire));
+                                                 h.announcement(peerOf(m.header), a);
+                                               });
+  transport_.subscribe<dtpp_lcm::state_transfer_t>([h, self](const dtpp_lcm::state_transfer_t& m) {
+    if (m.receiver == self && h.transfer) h.transfer(m);
+  });
+  subscribeAccepted<dtpp_lcm::ack_t>(
+      transport_, h, [h, self](const dtpp_lcm::ack_t& m) { dispatchAck(m, self, h); });
 }
 
 void TeamWire::publish(const BarrierMessage& m) {
@@ -184,7 +185,7 @@ void TeamWire::publish(Time step, const MaxSumRound& round, const FactorGraph& g
 }
 
 std::function<void()> TeamWire::publisher(Time step, const MaxSumRound& round,
-                                         const FactorGraph& graph) {
+                                          const FactorGraph& graph) {
   return [this, b = toWire(step, round, graph)] { transport_.publish(b); };
 }
 

@@ -25,7 +25,7 @@ TEST(Membership, ASilentMemberIsGoneAfterTheTimeoutOfWaiting) {
   EXPECT_FALSE(one.membership.gone(2));
   EXPECT_FALSE(one.membership.gone(3));  // never heard: startup_timeout (30 s)
   while (one.store.waited() <= 10.5) one.store.pollOnce(0);
-  EXPECT_TRUE(one.membership.gone(2));   // heard once, then silent for member_timeout (10 s)
+  EXPECT_TRUE(one.membership.gone(2));  // heard once, then silent for member_timeout (10 s)
   EXPECT_FALSE(one.membership.gone(3));
   EXPECT_FALSE(one.membership.gone(1));  // never self
   while (one.store.waited() <= 30.5) one.store.pollOnce(0);
@@ -94,7 +94,8 @@ TEST(MessageStore, ANewProposalVoidsTheSendersMessagesOfTheStep) {
 
 TEST(MessageStore, ARequestedMessageIsPublishedAgain) {
   auto bus = std::make_shared<MemoryBus>();
-  auto clock = std::make_shared<ManualRuntimeClock>();  // still: no periodic re-send after the first
+  auto clock =
+      std::make_shared<ManualRuntimeClock>();  // still: no periodic re-send after the first
   RobotParts one(bus, 1, kAgents, clock), two(bus, 2, kAgents, clock);
   one.subscribeStore();
   two.subscribeStore();

@@ -39,8 +39,7 @@ class JointActions {
   /// Loc_res of one component followed by holdBackMoves (count in *held if given).
   std::map<AgentId, ActionId> resolveJoint(const RuntimeTeamState& s, const PlanningCells& pc,
                                            const Assignment& a,
-                                           const std::vector<AgentId>& component,
-                                           int* held) const;
+                                           const std::vector<AgentId>& component, int* held) const;
   /// The action robot `d` (alive in `s`) takes at s.time() under assignment `a`.
   ActionId intendedAction(const RuntimeTeamState& s, const Assignment& a, AgentId d) const;
   /// The policy action of `d` for its commitment in `a`.

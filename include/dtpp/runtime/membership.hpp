@@ -43,11 +43,10 @@ class Membership {
   /// The barrier of step t (our evidence in `mine`, members filled here): returns V_t, or the
   /// exclusion when a member's proposal lacks us or a member has moved on without us.
   std::variant<std::set<AgentId>, StepInterrupt> barrier(Time t, std::set<AgentId> proposal,
-                                                          BarrierMessage mine);
+                                                         BarrierMessage mine);
   /// Finds a restart after the barrier: a member of v with a smaller proposal (or, with
   /// `silence`, a member gone) restarts the step; a proposal without us excludes us.
-  std::optional<StepInterrupt> checkRestart(Time t, const std::set<AgentId>& v,
-                                            bool silence) const;
+  std::optional<StepInterrupt> checkRestart(Time t, const std::set<AgentId>& v, bool silence) const;
   /// A member already at the barrier of t + 1 has committed t without us.
   std::optional<StepInterrupt> checkMovedOn(Time t, const std::set<AgentId>& v) const;
   /// Messages of step t from m count only while m's proposal for t is v.

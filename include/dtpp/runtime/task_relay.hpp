@@ -35,8 +35,7 @@ class TaskRelay {
   void awaitAcks(Time t, const std::set<AgentId>& proposal);
 
   /// Adds the tasks announced for t by a member of v to `state`; returns their ids.
-  std::set<TaskId> joinAnnounced(Time t, const std::set<AgentId>& v,
-                                 RuntimeTeamState& state) const;
+  std::set<TaskId> joinAnnounced(Time t, const std::set<AgentId>& v, RuntimeTeamState& state) const;
   /// Step t committed with the tasks `added`.
   void commit(const std::set<TaskId>& added);
   /// After a state transfer: the tasks of `state` are in the task set.

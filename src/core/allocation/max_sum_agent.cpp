@@ -28,8 +28,8 @@ MaxSumAgent::MaxSumAgent(const FactorGraph& graph, AgentId self, const MaxSumPar
     : graph_(graph),
       self_(self),
       params_(MaxSumSolver(params).params()),  // throws for bad parameters
-      variable_(graph.makeVariableNode(agentIndexOrThrow(graph, self), params.damping,
-                                       params.tie_break)),
+      variable_(
+          graph.makeVariableNode(agentIndexOrThrow(graph, self), params.damping, params.tie_break)),
       best_(graph.numAgents(), -1) {
   for (int k = 0; k < graph.numTasks(); ++k)
     if (factorHost(graph, k) == self)
@@ -40,8 +40,8 @@ MaxSumAgent::MaxSumAgent(const FactorGraph& graph, AgentId self, const MaxSumPar
 // Round Q: this agent's q messages, and the decision of the previous iteration.
 void MaxSumAgent::startIteration() {
   ++iteration_;
-  out_ = MaxSumRound{MaxSumPhase::kQ, iteration_, false, decision_, variable_.computeMessages(),
-                     {}};
+  out_ =
+      MaxSumRound{MaxSumPhase::kQ, iteration_, false, decision_, variable_.computeMessages(), {}};
   out_.changed = variable_.lastChange() > params_.tolerance;
 }
 

@@ -28,8 +28,8 @@ std::pair<int, int> countCollisions(const std::map<AgentId, Cell>& before,
   return {vertex, swap};
 }
 
-TeamState::TeamState(const Scenario& scenario, const Momdp& execution_model,
-                     PolicyLibrary& library, std::uint64_t seed)
+TeamState::TeamState(const Scenario& scenario, const Momdp& execution_model, PolicyLibrary& library,
+                     std::uint64_t seed)
     : execution_model_(execution_model), state_(scenario, execution_model, library, seed, true) {}
 
 void TeamState::begin() {
@@ -82,7 +82,10 @@ std::uint64_t TeamState::taskDigest() const {
     f.add(id);
     f.add(a.task.t0);
     f.add(a.task.tf);
-    for (const Cell& c : a.task.goal) { f.add(c.x); f.add(c.y); }
+    for (const Cell& c : a.task.goal) {
+      f.add(c.x);
+      f.add(c.y);
+    }
     for (double r : a.task.reward) f.add(r);
     for (AgentId c : a.task.candidates) f.add(c);
     for (AgentId c : a.arrived) f.add(-c - 1);

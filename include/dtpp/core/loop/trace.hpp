@@ -20,9 +20,9 @@ namespace dtpp {
 struct TraceRobot {
   AgentId id = 0;
   Cell cell;
-  std::optional<ActionId> action;      ///< action of step t-1 (nullopt at t = 0)
-  std::optional<TaskId> commitment;    ///< commitment decided at t
-  ActionId next_action = 0;            ///< action decided at t
+  std::optional<ActionId> action;    ///< action of step t-1 (nullopt at t = 0)
+  std::optional<TaskId> commitment;  ///< commitment decided at t
+  ActionId next_action = 0;          ///< action decided at t
 };
 struct TraceTask {
   TaskSpec task;
@@ -33,7 +33,7 @@ struct TraceStep {
   Time t = 0;
   std::vector<TraceRobot> robots;
   std::vector<TraceTask> tasks;
-  std::vector<double> belief;       ///< P(uncertain cell i blocked)
+  std::vector<double> belief;  ///< P(uncertain cell i blocked)
   std::vector<bool> true_blocked;
   std::vector<CollectedReward> rewards_collected;
   int vertex_collisions = 0;
