@@ -58,14 +58,17 @@ struct PlannerRuntime::Impl {
             const std::function<void(const RuntimeStepRecord&)>& on_step, std::string* excluded);
   BarrierMessage barrierEvidence(Time t, const StepEvidence& last) const;
   std::variant<StepAgreement, StepInterrupt> attempt(Time t, const std::set<AgentId>& proposal,
-                                                      const BarrierMessage& evidence,
-                                                      const RuntimeTeamState& snapshot,
-                                                      RuntimeStepRecord& rec);
+                                                     const BarrierMessage& evidence,
+                                                     const RuntimeTeamState& snapshot,
+                                                     RuntimeStepRecord& rec);
   void commit(Time t, const StepAgreement& agreed, RuntimeStepRecord& rec);
   std::variant<AllocationResult, StepInterrupt> allocate(Time t, const std::set<AgentId>& v,
                                                          const AllocationProblem& problem);
   std::variant<std::optional<AgentId>, StepInterrupt> ready(Time t, const std::set<AgentId>& v);
+  /// Step 6; a ProtocolViolation of Loc_res is counted and answered with our own action.
   ActionId act(Time t, const Assignment& a, int* held);
+  ActionId resolveAction(Time t, const Assignment& a, int* held);
+  ActionId ownActionHeldBack(const Assignment& a, int* held);
   RobotArrival execute(Time t, ActionId a);
   void finish(Time done, const Cell& cell);
 
@@ -88,8 +91,8 @@ struct PlannerRuntime::Impl {
   TeamPlanner planner;
   JointActions joint;
 
-  Assignment assignment;               // of the last committed step
-  std::optional<AgentId> admit_next;   // joiner admitted for the next step
+  Assignment assignment;              // of the last committed step
+  std::optional<AgentId> admit_next;  // joiner admitted for the next step
   Time cur = 0;
   Time total_steps = 0;
   bool fresh_join = false;  // the step in progress is our first since (re)joining
