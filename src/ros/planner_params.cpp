@@ -125,14 +125,6 @@ void readNode(const ParamLoader& p, PlannerNodeParams& q) {
 
 }  // namespace
 
-RuntimeOptions plannerNodeRuntimeDefaults() {
-  RuntimeOptions rt;
-  rt.start = StartMode::kAuto;
-  rt.rejoin_on_exclusion = true;
-  rt.startup_timeout = std::chrono::milliseconds(120000);
-  return rt;
-}
-
 PlannerNodeParams loadPlannerNodeParams(const ParamLoader& p) {
   PlannerNodeParams q;
   q.scenario_path = p.requiredString("scenario");

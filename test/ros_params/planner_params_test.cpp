@@ -1,6 +1,5 @@
 // planner_node's parameter defaults come from the core options structs (issue 12 item 4): a
-// default-constructed PlannerNodeParams equals them field by field, except the three documented
-// differences of plannerNodeRuntimeDefaults().
+// default-constructed PlannerNodeParams equals them field by field.
 #include "dtpp/ros/planner_params.hpp"
 
 #include <gtest/gtest.h>
@@ -8,7 +7,7 @@
 namespace dtpp {
 namespace {
 
-TEST(PlannerNodeParams, RuntimeDefaultsAreRuntimeOptionsButThreeProcessSettings) {
+TEST(PlannerNodeParams, RuntimeDefaultsAreRuntimeOptions) {
   const RuntimeOptions core;
   const RuntimeOptions node = PlannerNodeParams{}.runtime;
   EXPECT_EQ(node.resend_period, core.resend_period);
@@ -23,10 +22,12 @@ TEST(PlannerNodeParams, RuntimeDefaultsAreRuntimeOptionsButThreeProcessSettings)
   EXPECT_EQ(node.die_at_step, core.die_at_step);
   EXPECT_EQ(node.die_point, core.die_point);
   EXPECT_EQ(node.debug_stall, core.debug_stall);
-  // The process settings (documented in planner_params.hpp and README.md).
-  EXPECT_EQ(node.start, StartMode::kAuto);
-  EXPECT_TRUE(node.rejoin_on_exclusion);
-  EXPECT_EQ(node.startup_timeout, std::chrono::milliseconds(120000));
+  EXPECT_EQ(node.start, core.start);
+  EXPECT_EQ(node.rejoin_on_exclusion, core.rejoin_on_exclusion);
+  EXPECT_EQ(node.startup_timeout, core.startup_timeout);
+  // What a planner process started by hand or respawned while its team runs needs.
+  EXPECT_EQ(core.start, StartMode::kAuto);
+  EXPECT_TRUE(core.rejoin_on_exclusion);
 }
 
 TEST(PlannerNodeParams, TransportAndLoopDefaultsAreTheCoreOnes) {

@@ -3,7 +3,7 @@
 // Every default comes from the core options structs (RuntimeOptions, ClosedLoopOptions,
 // TeamPlannerOptions via the scenario's planner section, TransportConfig, LcmTransportOptions) or
 // from the scenario (steps, world markers); the loader only reads what is set and never restates
-// a default. The one deliberate difference is plannerNodeRuntimeDefaults(). The table of
+// a default. The table of
 // parameters is in README.md ("planner_node") and docs/runtime.md.
 
 #include <chrono>
@@ -21,12 +21,6 @@ namespace dtpp {
 
 class ParamLoader;
 
-/// RuntimeOptions{} except what a planner *process* needs because it can be started by hand or
-/// restarted by roslaunch (respawn) while its team runs: it listens for a running team before
-/// starting (start = auto), rejoins when the team dropped it (rejoin_on_exclusion = true), and
-/// waits longer for team-mates that are started one by one (startup_timeout = 120 s).
-RuntimeOptions plannerNodeRuntimeDefaults();
-
 struct PlannerNodeParams {
   std::string scenario_path;  ///< ~scenario (required)
   std::string scenario_text;  ///< the file's text (part of the team fingerprint)
@@ -35,7 +29,7 @@ struct PlannerNodeParams {
   int steps = 0;         ///< ~steps; default defaultSteps(scenario)
   /// ~seed, ~allocator, ~local_resolution; planner options from the scenario's planner section.
   ClosedLoopOptions loop;
-  RuntimeOptions runtime = plannerNodeRuntimeDefaults();
+  RuntimeOptions runtime;  ///< RuntimeOptions' defaults are the node's (auto start, rejoin)
   /// ~heartbeat_thread: heartbeats from a separate thread and LCM transport every
   /// ~heartbeat_period (then runtime.heartbeat_period is 0), else from the planning loop.
   bool heartbeat_thread = true;
