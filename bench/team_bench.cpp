@@ -812,11 +812,12 @@ int compareAuth(const std::map<int, std::unique_ptr<Models>>& models, const std:
                 const std::string& url, int steps, std::uint64_t seed, int rounds) {
   std::printf("\n## Authentication cost (--auth compare, %d rounds each)\n\n", rounds);
   std::printf(
-      "| robots | median step, no key (ms) | median step, key (ms) | ratio | offline diffs |\n"
-      "|---|---|---|---|---|\n");
+      "| robots | median step, no key (ms) | median step, key (ms) | ratio | offline diffs | "
+      "drops (no key / key) |\n|---|---|---|---|---|---|\n");
   bool ok = true;
   for (const int n : sizes) {
     std::vector<double> off, on;
+    std::int64_t dropped[2] = {0, 0};
     int diffs = 0;
     for (int r = 0; r < 2 * rounds; ++r) {
       TeamSetup setup;
@@ -832,10 +833,12 @@ int compareAuth(const std::map<int, std::unique_ptr<Models>>& models, const std:
       }
       diffs += compareWithOffline(*models.at(n), setup, team.records);
       (setup.auth ? on : off).push_back(steadyStepMedian(team));
+      for (const auto& [id, w] : team.done) dropped[setup.auth ? 1 : 0] += w.dropped;
     }
     const double m_off = summarize(off).median, m_on = summarize(on).median;
-    std::printf("| %d | %.2f | %.2f | %.3f | %d |\n", n, 1e3 * m_off, 1e3 * m_on,
-                m_off > 0 ? m_on / m_off : 0.0, diffs);
+    std::printf("| %d | %.2f | %.2f | %.3f | %d | %lld / %lld |\n", n, 1e3 * m_off, 1e3 * m_on,
+                m_off > 0 ? m_on / m_off : 0.0, diffs, static_cast<long long>(dropped[0]),
+                static_cast<long long>(dropped[1]));
     std::fflush(stdout);
     ok = ok && diffs == 0;
   }

@@ -1,7 +1,5 @@
 #include "dtpp/comm/team_auth.hpp"
 
-#include <sodium.h>
-
 #include <cctype>
 #include <cstdlib>
 #include <fstream>
@@ -61,15 +59,20 @@ std::string teamKeyFilePath(const std::string& param) {
   return env ? std::string(env) : std::string();
 }
 
-MessageAuthenticator::MessageAuthenticator(const TeamKey& key) : key_(key) {
+MessageAuthenticator::MessageAuthenticator(const TeamKey& key) {
   if (sodium_init() < 0) throw TransportError("libsodium failed to initialise");
+  // The key's inner and outer pads are hashed once here, not per message.
+  crypto_auth_hmacsha512256_init(&keyed_, key.data(), key.size());
+}
+
+MessageAuthenticator::~MessageAuthenticator() {
+  sodium_memzero(&keyed_, sizeof(keyed_));
 }
 
 void MessageAuthenticator::mac(const std::string& channel, const std::uint8_t* data,
                                std::size_t size, const std::uint8_t* trailer_head,
                                std::uint8_t* out) const {
-  crypto_auth_hmacsha512256_state st;
-  crypto_auth_hmacsha512256_init(&st, key_.data(), key_.size());
+  crypto_auth_hmacsha512256_state st = keyed_;
   crypto_auth_hmacsha512256_update(&st, reinterpret_cast<const unsigned char*>(channel.c_str()),
                                    channel.size() + 1);
   crypto_auth_hmacsha512256_update(&st, data, size);

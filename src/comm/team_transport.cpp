@@ -184,6 +184,11 @@ bool TeamTransport::processBuffer(TeamChannel c, const std::uint8_t* data, std::
     return false;
   }
   if (authenticator_) {
+    // Multicast loops our own messages back: skip their MAC (whatever claims our id is ignored).
+    if (claimedSender(data, size) == config_.self_id) {
+      ++cnt.ignored_own;
+      return false;
+    }
     const auto v = authenticator_->verify(names_[channelIndex(c)], data, size);
     if (v.verdict != MessageAuthenticator::Verdict::kOk) {
       const bool none = v.verdict == MessageAuthenticator::Verdict::kNoTrailer;

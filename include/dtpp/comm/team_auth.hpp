@@ -9,6 +9,8 @@
 // team, sender, incarnation and per-channel sequence number) and the first 12 trailer bytes.
 // Replay protection on top is ReplayFilter's job.
 
+#include <sodium.h>
+
 #include <array>
 #include <chrono>
 #include <cstddef>
@@ -56,6 +58,9 @@ std::string teamKeyFilePath(const std::string& param);
 class MessageAuthenticator {
  public:
   explicit MessageAuthenticator(const TeamKey& key);
+  ~MessageAuthenticator();
+  MessageAuthenticator(const MessageAuthenticator&) = delete;
+  MessageAuthenticator& operator=(const MessageAuthenticator&) = delete;
 
   /// Appends the trailer for `channel` and the `bytes` already in `*message`.
   void sign(const std::string& channel, std::int64_t send_time_us,
@@ -73,7 +78,7 @@ class MessageAuthenticator {
  private:
   void mac(const std::string& channel, const std::uint8_t* data, std::size_t size,
            const std::uint8_t* trailer_head, std::uint8_t* out) const;
-  TeamKey key_;
+  crypto_auth_hmacsha512256_state keyed_;  // HMAC state after the key, copied per message
 };
 
 }  // namespace dtpp
