@@ -111,8 +111,8 @@ void LcmTransport::onReceived(int tag, const std::uint8_t* data, std::size_t siz
       return;
     }
     try {
-      rx_queue_.push_back(
-          Received{static_cast<TeamChannel>(tag), std::vector<std::uint8_t>(data, data + size)});
+      rx_queue_.push_back(Received{static_cast<TeamChannel>(tag),
+                                   std::vector<std::uint8_t>(data, data + size), arrivalClock()});
     } catch (...) {  // out of memory: lost like an overflow
       ++rx_overflow_[tag];
       return;
@@ -195,7 +195,7 @@ bool LcmTransport::backendWait(std::chrono::milliseconds timeout) {
       rx_bytes_ = 0;
       failed = rx_failed_;
     }
-    for (Received& r : batch) enqueueReceived(r.channel, std::move(r.bytes));
+    for (Received& r : batch) enqueueReceived(r.channel, std::move(r.bytes), r.arrival_us);
     for (const TeamChannel c : kAllTeamChannels) {
       if (overflow[channelIndex(c)] > 0) countQueueOverflow(c, overflow[channelIndex(c)]);
     }

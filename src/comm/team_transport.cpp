@@ -110,7 +110,9 @@ PollResult TeamTransport::poll(std::chrono::milliseconds timeout) {
     Pending p = std::move(pending_.front());
     pending_.pop_front();
     ++result.processed;
-    if (processBuffer(p.channel, p.bytes.data(), p.bytes.size())) ++result.delivered;
+    if (processBuffer(p.channel, p.bytes.data(), p.bytes.size(), p.arrival_us)) {
+      ++result.delivered;
+    }
   }
   if (!ok) {
     result.status = PollStatus::kBackendError;
@@ -154,15 +156,20 @@ PublishStatus TeamTransport::publishRaw(TeamChannel c, const void* data, std::si
 void TeamTransport::enqueueReceived(TeamChannel c, const void* data, std::size_t size) noexcept {
   try {
     const auto* bytes = static_cast<const std::uint8_t*>(data);
-    pending_.push_back(Pending{c, std::vector<std::uint8_t>(bytes, bytes + size)});
+    pending_.push_back(Pending{c, std::vector<std::uint8_t>(bytes, bytes + size), arrivalClock()});
   } catch (...) {  // out of memory: the buffer is lost like a queue overflow
     ++stats_.channels[channelIndex(c)].dropped_queue_overflow;
   }
 }
 
 void TeamTransport::enqueueReceived(TeamChannel c, std::vector<std::uint8_t>&& bytes) noexcept {
+  enqueueReceived(c, std::move(bytes), arrivalClock());
+}
+
+void TeamTransport::enqueueReceived(TeamChannel c, std::vector<std::uint8_t>&& bytes,
+                                    std::int64_t arrival_us) noexcept {
   try {
-    pending_.push_back(Pending{c, std::move(bytes)});
+    pending_.push_back(Pending{c, std::move(bytes), arrival_us});
   } catch (...) {
     ++stats_.channels[channelIndex(c)].dropped_queue_overflow;
   }
@@ -173,7 +180,8 @@ void TeamTransport::countQueueOverflow(TeamChannel c, std::uint64_t n) {
   if (drop_observer_ && n > 0) drop_observer_(c, DropReason::kQueueOverflow, "queue full");
 }
 
-bool TeamTransport::processBuffer(TeamChannel c, const std::uint8_t* data, std::size_t size) {
+bool TeamTransport::processBuffer(TeamChannel c, const std::uint8_t* data, std::size_t size,
+                                  std::int64_t arrival_us) {
   SlotBase* slot = slots_[channelIndex(c)].get();
   if (!slot) return false;  // backends only receive subscribed channels
   ChannelCounters& cnt = stats_.channels[channelIndex(c)];
@@ -199,6 +207,7 @@ bool TeamTransport::processBuffer(TeamChannel c, const std::uint8_t* data, std::
       return false;
     }
     current_send_time_us_ = v.send_time_us;
+    current_arrival_us_ = arrival_us;
     size = v.message_size;
   }
   return slot->process(*this, c, data, size);
@@ -231,7 +240,7 @@ bool TeamTransport::acceptHeader(TeamChannel c, const dtpp_lcm::header_t& h) {
   }
   if (authenticator_) {
     const auto v = replay_.check(c, h.sender, h.incarnation, h.seq, current_send_time_us_,
-                                 config_.auth.nowMicros());
+                                 current_arrival_us_);
     if (v != ReplayFilter::Verdict::kAccept) {
       const DropReason r =
           v == ReplayFilter::Verdict::kStale ? DropReason::kStale : DropReason::kReplayed;

@@ -98,6 +98,7 @@ class LcmTransport final : public TeamTransport {
   struct Received {
     TeamChannel channel;
     std::vector<std::uint8_t> bytes;
+    std::int64_t arrival_us;
   };
   std::thread rx_thread_;
   std::atomic<bool> rx_stop_{false};

@@ -128,6 +128,12 @@ class TeamTransport {
   /// For backends: a buffer arrived on channel `c` (copied; callable from a C callback).
   void enqueueReceived(TeamChannel c, const void* data, std::size_t size) noexcept;
   void enqueueReceived(TeamChannel c, std::vector<std::uint8_t>&& bytes) noexcept;
+  /// Same, with the time the buffer arrived (auth clock, µs): freshness is judged by arrival,
+  /// not by when poll() gets to it (a planner busy for seconds must not find its input stale).
+  void enqueueReceived(TeamChannel c, std::vector<std::uint8_t>&& bytes,
+                       std::int64_t arrival_us) noexcept;
+  /// The auth clock (µs) for backends stamping arrivals; 0 without a team key.
+  std::int64_t arrivalClock() const { return authenticator_ ? config_.auth.nowMicros() : 0; }
   /// For backends that can see their queue overflow.
   void countQueueOverflow(TeamChannel c, std::uint64_t n);
 
@@ -143,13 +149,15 @@ class TeamTransport {
   struct Pending {
     TeamChannel channel;
     std::vector<std::uint8_t> bytes;
+    std::int64_t arrival_us;  // auth clock when the backend got it (0 without a key)
   };
   struct SeqState {
     std::int64_t incarnation = 0;
     std::int64_t last_seq = -1;
   };
 
-  bool processBuffer(TeamChannel c, const std::uint8_t* data, std::size_t size);
+  bool processBuffer(TeamChannel c, const std::uint8_t* data, std::size_t size,
+                     std::int64_t arrival_us);
   /// Team, version/fingerprint, own-message and sender checks; counts and returns false on drop.
   bool acceptHeader(TeamChannel c, const dtpp_lcm::header_t& h);
   void drop(TeamChannel c, DropReason r, const char* detail);
@@ -179,6 +187,7 @@ class TeamTransport {
   std::unique_ptr<MessageAuthenticator> authenticator_;  // null without a team key
   ReplayFilter replay_;
   std::int64_t current_send_time_us_ = 0;  // trailer time of the buffer being processed
+  std::int64_t current_arrival_us_ = 0;    // and when it arrived
   struct WarnState {
     std::chrono::steady_clock::time_point last{};
     std::uint64_t suppressed = 0;
