@@ -42,7 +42,9 @@ class Momdp {
   void setEnvTransition(StateId s, EnvId e, ActionId a, Distribution next);
   /// O(s', e', a, .): distribution of the observation made after arriving in (s', e') with a.
   void setObservation(StateId s_next, EnvId e_next, ActionId a, Distribution obs);
-  void setCost(CostFunction cost);
+  /// `observation_independent`: the caller promises J(s, a, s', o) does not depend on o, which
+  /// lets finalize() skip the sum over observations (|O| = 2^N_u terms on a grid).
+  void setCost(CostFunction cost, bool observation_independent = false);
 
   /// Checks that every distribution is set, has in-range indices and sums to one (within 1e-9),
   /// and precomputes expected costs. Throws ModelError on any inconsistency.
@@ -52,10 +54,10 @@ class Momdp {
     return ts_[(static_cast<size_t>(s) * num_actions_ + a) * num_envs_ + e];
   }
   const Distribution& envTransition(StateId s, EnvId e, ActionId a) const {
-    return te_[envIndex(s, e, a)];
+    return te_pool_[te_[envIndex(s, e, a)]];
   }
   const Distribution& observation(StateId s_next, EnvId e_next, ActionId a) const {
-    return obs_[obsIndex(s_next, e_next, a)];
+    return obs_pool_[obs_[obsIndex(s_next, e_next, a)]];
   }
   /// O(s', e', a, o) looked up in the sparse list (0 when absent).
   double observationProbability(StateId s_next, EnvId e_next, ActionId a, ObsId o) const;
@@ -78,8 +80,14 @@ class Momdp {
   int num_states_, num_envs_, num_actions_, num_obs_;
   ActionId idle_;
   bool te_action_, obs_action_;
-  std::vector<Distribution> ts_, te_, obs_;
+  // Environment and observation distributions repeat across states (2^N_u outcomes each on a
+  // grid, the same wherever the same cells are in range): stored once, indexed per entry.
+  int intern(std::vector<Distribution>& pool, Distribution d);
+  std::vector<Distribution> ts_, te_pool_, obs_pool_;
+  std::vector<int> te_, obs_;
+  std::vector<std::vector<int>> intern_buckets_;
   CostFunction cost_;
+  bool cost_observation_independent_ = false;
   std::vector<double> expected_cost_;
   bool finalized_ = false;
 };

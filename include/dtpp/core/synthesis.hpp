@@ -12,14 +12,33 @@
 
 namespace dtpp {
 
+/// Which point-based solver synthesizeMomdpPolicy runs. Both back up the same belief points with
+/// the same lexicographic rule and agree up to rounding (tested to 1e-9).
+enum class PbviAlgorithm {
+  /// Groups observations that carry the same information (proportional likelihood columns, e.g.
+  /// every observation made beyond the sensing distance), shares the projections of one successor
+  /// among the actions that reach it, and backs up the states of one step on `threads` threads.
+  kFactored,
+  /// The original solver: one projection per (action, successor, observation). Kept to compare.
+  kReference,
+};
+
 struct SynthesisOptions {
   /// Two reach probabilities closer than this count as equal when choosing among actions: the
   /// policy maximizes V_G up to this absolute tolerance, then maximizes V_J.
   double reach_tolerance = 1e-9;
+  /// PBVI: among those, expected costs closer than this count as equal (then the lowest action or
+  /// alpha pair wins), so that ties of symmetric paths do not depend on rounding.
+  double value_tolerance = 1e-10;
   /// PBVI: most belief points backed up per (t, s), simplex corners included.
   int max_belief_points = 64;
   /// PBVI: beliefs closer than this in max-norm are merged when collecting belief points.
   double belief_merge_distance = 1e-6;
+  /// PBVI solver (see PbviAlgorithm).
+  PbviAlgorithm algorithm = PbviAlgorithm::kFactored;
+  /// Threads of the factored solver (>= 1; 0 = the machine's cores). The policy is bit-identical
+  /// for every thread count: each (h, s) backup is computed by one thread from step h - 1 alone.
+  int threads = 1;
 };
 
 /// Goal set G as a membership vector over S.

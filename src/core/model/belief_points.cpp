@@ -37,7 +37,10 @@ std::vector<StateId> successors(const Momdp& m, const Belief& b, StateId s, Acti
 
 Eigen::MatrixXd collectBeliefPoints(const Momdp& m, const Belief& initial,
                                     const std::vector<StateId>& start_states, int depth,
-                                    int max_points, double merge_distance) {
+                                    int max_points, double merge_distance,
+                                    const std::vector<std::vector<ObsId>>& observations) {
+  std::vector<ObsId> all_obs(m.numObservations());
+  for (ObsId o = 0; o < m.numObservations(); ++o) all_obs[o] = o;
   const int ne = m.numEnvs();
   PointSet set{{}, merge_distance};
   for (EnvId e = 0; e < ne; ++e) set.insert(Belief::Unit(ne, e));
@@ -58,7 +61,7 @@ Eigen::MatrixXd collectBeliefPoints(const Momdp& m, const Belief& initial,
       const Belief b = set.points[bi];
       for (ActionId a = 0; a < m.numActions(); ++a)
         for (StateId sn : successors(m, b, s, a))
-          for (ObsId o = 0; o < m.numObservations(); ++o) {
+          for (ObsId o : observations.empty() ? all_obs : observations[sn]) {
             const BeliefUpdate u = updateBelief(m, b, s, a, sn, o);
             if (u.likelihood <= 0.0) continue;
             if (set.find(u.posterior) < 0 && static_cast<int>(set.points.size()) >= max_points)

@@ -82,12 +82,19 @@ Distribution stateTransition(const GridWorld& w, const GridModelParams& p, State
   return {{to, 1.0 - p.move_failure_probability}, {s, p.move_failure_probability}};
 }
 
-// Each uncertain cell farther than the guard distance flips independently.
-Distribution envTransition(const GridWorld& w, const GridModelParams& p, StateId s, EnvId e) {
+// Uncertain cells farther than the guard distance from s (bit i: cell i may flip).
+int flippableMask(const GridWorld& w, const GridModelParams& p, StateId s) {
+  int mask = 0;
+  for (int i = 0; i < w.numUncertain(); ++i)
+    if (manhattanDistance(w.cellOf(s), w.uncertainCell(i)) > p.flip_guard_distance) mask |= 1 << i;
+  return mask;
+}
+
+// Each uncertain cell in `mask` flips independently.
+Distribution envTransition(const GridWorld& w, const GridModelParams& p, int mask, EnvId e) {
   std::vector<int> flippable;
   for (int i = 0; i < w.numUncertain(); ++i)
-    if (manhattanDistance(w.cellOf(s), w.uncertainCell(i)) > p.flip_guard_distance)
-      flippable.push_back(i);
+    if ((mask >> i) & 1) flippable.push_back(i);
   if (p.flip_probability <= 0.0 || flippable.empty()) return {{e, 1.0}};
   Distribution out;
   const int k = static_cast<int>(flippable.size());
@@ -139,17 +146,24 @@ Momdp buildGridMomdp(const GridWorld& w, const GridModelParams& p) {
   const int nu = w.numUncertain();
   const int num_envs = 1 << nu;
   Momdp m(w.numStates(), num_envs, grid_action::kCount, num_envs, grid_action::kIdle);
-  for (StateId s = 0; s < w.numStates(); ++s)
+  // T_e depends on s only through the flippable cells: one table per mask.
+  std::vector<std::vector<Distribution>> env_by_mask(num_envs);
+  for (StateId s = 0; s < w.numStates(); ++s) {
+    const int mask = flippableMask(w, p, s);
+    if (env_by_mask[mask].empty())
+      for (EnvId e = 0; e < num_envs; ++e)
+        env_by_mask[mask].push_back(envTransition(w, p, mask, e));
     for (EnvId e = 0; e < num_envs; ++e) {
       for (ActionId a = 0; a < grid_action::kCount; ++a)
         m.setStateTransition(s, a, e, stateTransition(w, p, s, a, e));
-      m.setEnvTransition(s, e, 0, envTransition(w, p, s, e));
+      m.setEnvTransition(s, e, 0, env_by_mask[mask][e]);
       m.setObservation(s, e, 0, observation(w, p, s, e));
     }
+  }
   const double move_cost = p.move_cost;
-  m.setCost([move_cost](StateId, ActionId a, StateId, ObsId) {
-    return a == grid_action::kIdle ? 0.0 : move_cost;
-  });
+  m.setCost([move_cost](StateId, ActionId a, StateId,
+                        ObsId) { return a == grid_action::kIdle ? 0.0 : move_cost; },
+            /*observation_independent=*/true);
   m.finalize();
   return m;
 }

@@ -1,4 +1,5 @@
-// Point-based value iteration for the quantitative problem on a MOMDP (paper Appendix A, after
+// The reference point-based value iteration (kept as PbviAlgorithm::kReference to compare the
+// factored solver against) for the quantitative problem on a MOMDP (paper Appendix A, after
 // Pineau et al. 2003 and Isom et al. 2008). Per (h, s) the value is represented by pairs of alpha
 // vectors (alpha_G, alpha_J) over E with an action; a belief b takes the pair that maximizes
 // alpha_G . b (within the tolerance), then alpha_J . b. Each backup is exact at every belief point.
@@ -7,70 +8,19 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "alpha_vector_policy.hpp"
 #include "belief_points.hpp"
 #include "dtpp/core/error.hpp"
-#include "dtpp/core/synthesis.hpp"
 #include "lexicographic.hpp"
+#include "pbvi_solvers.hpp"
 
 namespace dtpp {
 namespace {
 
-// The alpha-vector pairs of one (h, s): column k of reach/value is pair k, taking action[k].
-struct AlphaSet {
-  Eigen::MatrixXd reach;  // E x K
-  Eigen::MatrixXd value;  // E x K
-  std::vector<ActionId> action;
-  int size() const { return static_cast<int>(action.size()); }
-};
-
-// Best pair for belief (or unnormalized weight vector) w; tol is scaled by the weight's mass.
-int selectPair(const AlphaSet& set, const Eigen::VectorXd& reach_scores,
-               const Eigen::VectorXd& value_scores, double tol) {
-  return detail::lexicographicArgmax(
-      set.size(), tol, [&](int k) { return reach_scores[k]; },
-      [&](int k) { return value_scores[k]; });
-}
-
-class AlphaVectorPolicy : public TaskPolicy {
- public:
-  AlphaVectorPolicy(int horizon, int num_states, std::vector<bool> goal, double tol)
-      : horizon_(horizon),
-        num_states_(num_states),
-        goal_(std::move(goal)),
-        tol_(tol),
-        sets_(static_cast<size_t>(horizon + 1) * num_states) {}
-  int horizon() const override { return horizon_; }
-  bool isGoal(StateId s) const override { return goal_[s]; }
-  PolicyValue evaluate(int steps_to_go, StateId s, const Belief& b) const override {
-    if (steps_to_go < 0 || steps_to_go > horizon_ || s < 0 || s >= num_states_)
-      throw std::out_of_range("AlphaVectorPolicy::evaluate: steps_to_go or state out of range");
-    const AlphaSet& set = at(steps_to_go, s);
-    if (b.size() != set.reach.rows())
-      throw std::out_of_range("AlphaVectorPolicy::evaluate: belief has the wrong size");
-    const Eigen::VectorXd r = set.reach.transpose() * b;
-    const Eigen::VectorXd v = set.value.transpose() * b;
-    const int k = selectPair(set, r, v, tol_);
-    return {std::clamp(r[k], 0.0, 1.0), std::min(v[k], 0.0), set.action[k]};
-  }
-  AlphaSet& at(int h, StateId s) { return sets_[static_cast<size_t>(h) * num_states_ + s]; }
-  const AlphaSet& at(int h, StateId s) const {
-    return sets_[static_cast<size_t>(h) * num_states_ + s];
-  }
-
- private:
-  int horizon_, num_states_;
-  std::vector<bool> goal_;
-  double tol_;
-  std::vector<AlphaSet> sets_;
-};
-
-AlphaSet constantSet(int ne, double reach, ActionId a) {
-  AlphaSet set;
-  set.reach = Eigen::MatrixXd::Constant(ne, 1, reach);
-  set.value = Eigen::MatrixXd::Zero(ne, 1);
-  set.action = {a};
-  return set;
-}
+using detail::AlphaSet;
+using detail::AlphaVectorPolicy;
+using detail::constantSet;
+using detail::selectPair;
 
 // Model pieces reused across all backups of one solve.
 struct ModelCache {
@@ -129,8 +79,9 @@ ModelCache buildCache(const Momdp& m) {
 
 class Backup {
  public:
-  Backup(const Momdp& m, const ModelCache& cache, const Eigen::MatrixXd& points, double tol)
-      : m_(m), cache_(cache), points_(points), tol_(tol) {}
+  Backup(const Momdp& m, const ModelCache& cache, const Eigen::MatrixXd& points, double tol,
+         double value_tol)
+      : m_(m), cache_(cache), points_(points), tol_(tol), vtol_(value_tol) {}
 
   // Backs up state s at steps-to-go h from the sets at h - 1.
   AlphaSet run(const AlphaVectorPolicy& policy, int h, StateId s) const {
@@ -164,10 +115,11 @@ class Backup {
         for (int b = 0; b < points_.rows(); ++b) {
           int k;
           if (mass[b] > 0.0) {
-            k = selectPair(prev, sr.row(b).transpose(), sv.row(b).transpose(), tol_ * mass[b]);
+            k = selectPair(prev, sr.row(b).transpose(), sv.row(b).transpose(), tol_ * mass[b],
+                           vtol_ * mass[b]);
           } else {  // branch impossible at b: pick the pair best on average
             k = selectPair(prev, pr.colwise().sum().transpose(), pv.colwise().sum().transpose(),
-                           tol_ * mass_e.sum());
+                           tol_ * mass_e.sum(), vtol_ * mass_e.sum());
           }
           reach.col(b) += pr.col(k);
           value.col(b) += pv.col(k);
@@ -185,7 +137,7 @@ class Backup {
     for (int b = 0; b < nb; ++b) {
       const Eigen::VectorXd bel = points_.row(b).transpose();
       const int a = detail::lexicographicArgmax(
-          na, tol_, [&](int x) { return reach[x].col(b).dot(bel); },
+          na, tol_, vtol_, [&](int x) { return reach[x].col(b).dot(bel); },
           [&](int x) { return value[x].col(b).dot(bel); });
       bool duplicate = false;
       for (size_t k = 0; k < out_r.size() && !duplicate; ++k)
@@ -209,26 +161,25 @@ class Backup {
   const Momdp& m_;
   const ModelCache& cache_;
   const Eigen::MatrixXd& points_;
-  double tol_;
+  double tol_, vtol_;
 };
 
 }  // namespace
 
-TaskPolicyPtr synthesizeMomdpPolicy(const Momdp& m, const std::vector<StateId>& goal, int horizon,
-                                    const Belief& initial, const std::vector<StateId>& start_states,
-                                    const SynthesisOptions& options) {
-  if (horizon < 0) throw ModelError("synthesizeMomdpPolicy: negative horizon");
-  if (initial.size() != m.numEnvs())
-    throw ModelError("synthesizeMomdpPolicy: initial belief has the wrong size");
+namespace detail {
+
+TaskPolicyPtr referencePbvi(const Momdp& m, const std::vector<StateId>& goal, int horizon,
+                            const Belief& initial, const std::vector<StateId>& start_states,
+                            const SynthesisOptions& options) {
   const int ns = m.numStates(), ne = m.numEnvs();
-  auto policy =
-      std::make_shared<AlphaVectorPolicy>(horizon, ns, goalMask(m, goal), options.reach_tolerance);
+  auto policy = std::make_shared<AlphaVectorPolicy>(
+      horizon, ns, goalMask(m, goal), options.reach_tolerance, options.value_tolerance);
   for (StateId s = 0; s < ns; ++s)
     policy->at(0, s) = constantSet(ne, policy->isGoal(s) ? 1.0 : 0.0, m.idleAction());
   const Eigen::MatrixXd points = detail::collectBeliefPoints(
       m, initial, start_states, horizon, options.max_belief_points, options.belief_merge_distance);
   const ModelCache cache = buildCache(m);
-  const Backup backup(m, cache, points, options.reach_tolerance);
+  const Backup backup(m, cache, points, options.reach_tolerance, options.value_tolerance);
   std::vector<bool> goal_mask(ns);
   for (StateId s = 0; s < ns; ++s) goal_mask[s] = policy->isGoal(s);
   const std::vector<int> dist = goalDistance(m, goal_mask);
@@ -244,4 +195,5 @@ TaskPolicyPtr synthesizeMomdpPolicy(const Momdp& m, const std::vector<StateId>& 
   return policy;
 }
 
+}  // namespace detail
 }  // namespace dtpp

@@ -4,6 +4,7 @@
 #include <deque>
 
 #include "dtpp/core/error.hpp"
+#include "pbvi_solvers.hpp"
 
 namespace dtpp {
 
@@ -41,6 +42,18 @@ std::vector<int> goalDistance(const Momdp& m, const std::vector<bool>& goal) {
       }
   }
   return dist;
+}
+
+TaskPolicyPtr synthesizeMomdpPolicy(const Momdp& m, const std::vector<StateId>& goal, int horizon,
+                                    const Belief& initial, const std::vector<StateId>& start_states,
+                                    const SynthesisOptions& options) {
+  if (horizon < 0) throw ModelError("synthesizeMomdpPolicy: negative horizon");
+  if (initial.size() != m.numEnvs())
+    throw ModelError("synthesizeMomdpPolicy: initial belief has the wrong size");
+  if (options.threads < 0) throw ModelError("synthesizeMomdpPolicy: negative thread count");
+  if (options.algorithm == PbviAlgorithm::kReference)
+    return detail::referencePbvi(m, goal, horizon, initial, start_states, options);
+  return detail::factoredPbvi(m, goal, horizon, initial, start_states, options);
 }
 
 TaskPolicyPtr synthesizePolicy(const Momdp& m, const std::vector<StateId>& goal, int horizon,

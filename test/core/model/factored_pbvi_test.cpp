@@ -1,0 +1,112 @@
+// The factored PBVI solver against the reference one (same belief points, same lexicographic
+// rule: the values must agree up to rounding) and its determinism across thread counts.
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+
+#include "../../../src/core/model/alpha_vector_policy.hpp"
+#include "dtpp/core/synthesis.hpp"
+#include "model_fixtures.hpp"
+
+namespace dtpp {
+namespace {
+
+struct Case {
+  std::vector<std::string> rows;
+  Cell goal;
+  int horizon;
+  double prior;
+};
+
+std::vector<Case> cases() {
+  return {
+      {{".....", ".#u#.", "....."}, {2, 2}, 6, 0.5},
+      {{"..#...", "u.#.u.", "......"}, {5, 2}, 8, 0.4},
+      {{"...#...", "...u...", "...#.u.", "...u...", "...#..."}, {6, 0}, 20, 0.5},
+      {{"...#...", "...u...", ".u.#.u.", "...u...", "...#..."}, {6, 0}, 12, 0.5},
+  };
+}
+
+// A seeded random map with uncertain cells; goal at the last free cell.
+Case randomCase(int n, int uncertain, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<std::string> rows(n, std::string(n, '.'));
+  for (auto& r : rows)
+    for (char& c : r)
+      if (rng() % 5 == 0) c = '#';
+  rows[n - 1][0] = '.';
+  rows[0][n - 1] = '.';
+  for (int placed = 0; placed < uncertain;) {
+    char& c = rows[rng() % n][rng() % n];
+    if (c == '.') c = 'u', ++placed;
+  }
+  return {rows, {n - 1, n - 1}, 2 * n, 0.5};
+}
+
+// Values at the prior (a belief point of both solvers) for every (h, s). Elsewhere PBVI's alpha
+// vectors are not unique: pairs tied at every belief point (within the reach tolerance, or equal
+// values on symmetric paths) may be broken differently by rounding, and so differ off the points.
+void expectSameValues(const Case& c, int max_points, double tol) {
+  const GridWorld w = test::gridFromRows(c.rows, c.prior);
+  const Momdp m = buildGridMomdp(w, GridModelParams{});
+  const Belief prior = productBelief(std::vector<double>(w.numUncertain(), c.prior));
+  SynthesisOptions ref, fac;
+  ref.algorithm = PbviAlgorithm::kReference;
+  ref.max_belief_points = fac.max_belief_points = max_points;
+  const StateId goal = w.stateOf(c.goal);
+  const auto p_ref = synthesizeMomdpPolicy(m, {goal}, c.horizon, prior, {}, ref);
+  const auto p_fac = synthesizeMomdpPolicy(m, {goal}, c.horizon, prior, {}, fac);
+  for (int h = 0; h <= c.horizon; ++h)
+    for (StateId s = 0; s < m.numStates(); ++s) {
+      const PolicyValue r = p_ref->evaluate(h, s, prior), f = p_fac->evaluate(h, s, prior);
+      ASSERT_NEAR(r.reach_probability, f.reach_probability, tol) << "h " << h << " s " << s;
+      ASSERT_NEAR(r.value_cost, f.value_cost, tol) << "h " << h << " s " << s;
+    }
+}
+
+TEST(FactoredPbvi, MatchesTheReferenceSolverOnTheTestInstances) {
+  for (const Case& c : cases()) expectSameValues(c, SynthesisOptions{}.max_belief_points, 1e-6);
+}
+
+// With every reachable belief a point both are exact, so they agree to rounding.
+TEST(FactoredPbvi, MatchesTheReferenceSolverWithAllBeliefPoints) {
+  for (int i = 0; i < 2; ++i) expectSameValues(cases()[i], 5000, 1e-9);
+}
+
+TEST(FactoredPbvi, MatchesTheReferenceSolverOnRandomMaps) {
+  expectSameValues(randomCase(9, 2, 3), 64, 1e-6);
+  expectSameValues(randomCase(11, 3, 4), 32, 1e-6);
+}
+
+// Every alpha set, byte for byte.
+void expectSameBytes(const TaskPolicy& x, const TaskPolicy& y, int num_states) {
+  const auto& a = dynamic_cast<const detail::AlphaVectorPolicy&>(x);
+  const auto& b = dynamic_cast<const detail::AlphaVectorPolicy&>(y);
+  ASSERT_EQ(a.horizon(), b.horizon());
+  for (int h = 0; h <= a.horizon(); ++h)
+    for (StateId s = 0; s < num_states; ++s) {
+      const detail::AlphaSet &p = a.at(h, s), &q = b.at(h, s);
+      ASSERT_EQ(p.action, q.action) << "h " << h << " s " << s;
+      ASSERT_EQ(p.reach.size(), q.reach.size());
+      ASSERT_EQ(0, std::memcmp(p.reach.data(), q.reach.data(), sizeof(double) * p.reach.size()));
+      ASSERT_EQ(0, std::memcmp(p.value.data(), q.value.data(), sizeof(double) * p.value.size()));
+    }
+}
+
+TEST(FactoredPbvi, BitIdenticalForAnyThreadCount) {
+  const Case c = randomCase(12, 3, 9);
+  const GridWorld w = test::gridFromRows(c.rows, c.prior);
+  const Momdp m = buildGridMomdp(w, GridModelParams{});
+  const Belief prior = productBelief(std::vector<double>(3, 0.5));
+  SynthesisOptions one, many;
+  many.threads = 3;
+  const StateId goal = w.stateOf(c.goal);
+  const auto p1 = synthesizeMomdpPolicy(m, {goal}, c.horizon, prior, {}, one);
+  const auto p3 = synthesizeMomdpPolicy(m, {goal}, c.horizon, prior, {}, many);
+  expectSameBytes(*p1, *p3, m.numStates());
+}
+
+}  // namespace
+}  // namespace dtpp
