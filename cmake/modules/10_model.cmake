@@ -1,5 +1,7 @@
 # Core model: MOMDP, grid world, beliefs, scenarios, policy synthesis, expected pure reward.
-dtpp_library(NAME dtpp_model DIR src/core/model DEPS Eigen3::Eigen yaml-cpp)
+find_package(PNG REQUIRED)  # map_server maps in PNG
+find_package(Threads REQUIRED)  # factored PBVI threads
+dtpp_library(NAME dtpp_model DIR src/core/model DEPS Eigen3::Eigen yaml-cpp PNG::PNG Threads::Threads)
 dtpp_gtests(DIR test/core/model LIBS dtpp_model)
 dtpp_tool(NAME dtpp_policy SOURCE src/tools/dtpp_policy_main.cpp
           LIBS dtpp_model CLI11::CLI11 nlohmann_json::nlohmann_json)

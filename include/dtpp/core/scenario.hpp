@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "dtpp/core/grid_map.hpp"
 #include "dtpp/core/grid_world.hpp"
 #include "dtpp/core/task.hpp"
 
@@ -45,6 +46,9 @@ struct Scenario {
   std::string name;
   std::string source_file;
   double cell_size = 1.0;  ///< Metres per grid cell (ROS layer and simulators).
+  /// Cell-to-metre mapping: a map_server map's origin and yaw, else origin 0; resolution is
+  /// cell_size. Use frame.cellCentre() rather than (x + 0.5) * cell_size.
+  MapFrame frame;
   GridWorld world;
   GridModelParams model;
   PlannerParams planner;

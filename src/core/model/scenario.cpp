@@ -5,6 +5,7 @@
 #include <set>
 #include <sstream>
 
+#include "scenario_map.hpp"
 #include "yaml_reader.hpp"
 
 namespace dtpp {
@@ -271,19 +272,22 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source_n
     throw InputError(source_name, "(document)", "", std::string("not valid YAML: ") + e.what());
   }
   const YamlReader r(root, source_name, "");
-  r.expectMap({"name", "description", "cell_size", "grid", "uncertain", "model", "planner",
+  r.expectMap({"name", "description", "cell_size", "grid", "map", "uncertain", "model", "planner",
                "agents", "tasks", "task_generator"});
   Scenario s;
   s.source_file = source_name;
   s.name = r.getString("name", source_name);
   s.cell_size = r.getDouble("cell_size", 1.0);
   if (s.cell_size <= 0.0) r.child("cell_size").fail("must be > 0 (metres)");
-  s.world = parseGrid(r);
+  s.world =
+      r.has("map") ? detail::parseMapWorld(r, source_name, s.cell_size, s.frame) : parseGrid(r);
+  s.frame.resolution = s.cell_size;
   s.model = parseModel(r);
   if (s.world.numUncertain() > s.model.max_uncertain_cells)
-    r.child("grid").fail("has " + std::to_string(s.world.numUncertain()) +
-                         " uncertain cells; model.max_uncertain_cells is " +
-                         std::to_string(s.model.max_uncertain_cells));
+    r.child(r.has("map") ? "uncertain" : "grid")
+        .fail("has " + std::to_string(s.world.numUncertain()) +
+              " uncertain cells; model.max_uncertain_cells is " +
+              std::to_string(s.model.max_uncertain_cells));
   s.planner = parsePlanner(r);
   s.agents = parseAgents(r, s.world);
   s.tasks = parseTasks(r, s.world, s.agents);
