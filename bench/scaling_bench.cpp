@@ -221,7 +221,7 @@ int main(int argc, char** argv) {
   nlohmann::json out = {{"synthesis", nlohmann::json::array()}, {"loop", nlohmann::json::array()}};
   std::printf(
       "## Synthesis against map size\n\n| map | states | N_u | tf | factored CPU s (1 thread) | "
-      "2 threads wall / CPU s | reference CPU s | old/new | max |dV| | V_G / V_J "
+      "2 threads wall / CPU s | reference CPU s | old/new | max dV | V_G / V_J "
       "|\n|---|---|---|---|---|---|---|---|---|---|\n");
   for (int n : {10, 16, 32, 48, 64}) {
     const GridWorld w = randomWorld(n, 4, 100 + n);
