@@ -2,6 +2,7 @@
 // fail with an InputError naming the file and the field or line.
 
 #include <gtest/gtest.h>
+#include <png.h>
 
 #include <unistd.h>
 #include <cstdio>
@@ -136,6 +137,26 @@ TEST(MapServerMap, NegateAndBinaryPgm) {
   const OccupancyGrid g = loadMapServerMap(d.write("b.yaml", mapYaml("b.pgm", "negate: 1\n")), 0.5);
   EXPECT_FALSE(g.isBlocked({0, 0}));  // negate: black is free
   EXPECT_TRUE(g.isBlocked({1, 0}));
+}
+
+TEST(MapServerMap, PngImage) {
+  TempDir d;
+  const std::string png = d.write("p.png", "");
+  const unsigned char pixels[] = {255, 0,   255,   // top row: the middle pixel occupied
+                                  255, 255, 100};  // bottom row: 100 is occupancy 0.61: unknown
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  image.width = 3;
+  image.height = 2;
+  image.format = PNG_FORMAT_GRAY;
+  ASSERT_TRUE(png_image_write_to_file(&image, png.c_str(), 0, pixels, 0, nullptr));
+  const OccupancyGrid g = loadMapServerMap(d.write("p.yaml", mapYaml("p.png")), 0.5);
+  ASSERT_EQ(g.width, 3);
+  ASSERT_EQ(g.height, 2);
+  EXPECT_FALSE(g.isBlocked({0, 1}));
+  EXPECT_TRUE(g.isBlocked({1, 1}));
+  EXPECT_FALSE(g.isBlocked({0, 0}));
+  EXPECT_TRUE(g.isBlocked({2, 0}));
 }
 
 TEST(MapServerMap, MalformedFilesNameFileFieldAndValue) {
