@@ -1,6 +1,7 @@
 // Policy-synthesis benchmark (issue "Package foundation"): MDP on a 64x64 grid with tf = 100, and
-// PBVI on 7x5 grids with 3 and 4 uncertain cells and tf = 20, with the gap to the exact value where
-// the exact belief-tree solver finishes. Usage: bench_policy [repetitions]
+// PBVI on 7x5 grids with 3 and 4 uncertain cells and tf = 20 (factored and reference solver side
+// by side), with the gap to the exact value where the exact belief-tree solver finishes. Usage:
+// bench_policy [repetitions]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -71,15 +72,26 @@ void benchMomdp(const std::vector<std::string>& rows, Cell start, Cell goal_cell
   const Belief prior = productBelief(std::vector<double>(w.numUncertain(), 0.5));
   SynthesisOptions opt;
   opt.max_belief_points = points;
-  std::vector<double> times;
-  PolicyValue v;
-  for (int i = 0; i < reps; ++i)
+  std::vector<double> times, ref_times;
+  PolicyValue v, rv;
+  SynthesisOptions ref = opt;
+  ref.algorithm = PbviAlgorithm::kReference;
+  for (int i = 0; i < reps; ++i) {
     times.push_back(timeMs([&] {
       auto p = synthesizeMomdpPolicy(m, {goal}, horizon, prior, {s0}, opt);
       v = p->evaluate(horizon, s0, prior);
     }));
-  std::printf("MOMDP 7x5, N_u=%d, tf=%d, %d belief points: median %.1f ms CPU; V_G=%.6f V_J=%.6f\n",
-              w.numUncertain(), horizon, points, median(times), v.reach_probability, v.value_cost);
+    ref_times.push_back(timeMs([&] {
+      auto p = synthesizeMomdpPolicy(m, {goal}, horizon, prior, {s0}, ref);
+      rv = p->evaluate(horizon, s0, prior);
+    }));
+  }
+  std::printf(
+      "MOMDP 7x5, N_u=%d, tf=%d, %d belief points: median %.1f ms CPU (reference %.1f ms, %.1fx); "
+      "V_G=%.6f V_J=%.6f (reference differs by %.1e / %.1e)\n",
+      w.numUncertain(), horizon, points, median(times), median(ref_times),
+      median(ref_times) / median(times), v.reach_probability, v.value_cost,
+      v.reach_probability - rv.reach_probability, v.value_cost - rv.value_cost);
   if (!exact) return;
   test::ExactBeliefTree tree(m, goalMask(m, {goal}));
   const std::vector<double> b(prior.data(), prior.data() + prior.size());

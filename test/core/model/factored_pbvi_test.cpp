@@ -48,12 +48,13 @@ Case randomCase(int n, int uncertain, std::uint64_t seed) {
 // Values at the prior (a belief point of both solvers) for every (h, s). Elsewhere PBVI's alpha
 // vectors are not unique: pairs tied at every belief point (within the reach tolerance, or equal
 // values on symmetric paths) may be broken differently by rounding, and so differ off the points.
-void expectSameValues(const Case& c, int max_points, double tol) {
+void expectSameValues(const Case& c, int max_points, double tol, double ref_value_tol = 1e-10) {
   const GridWorld w = test::gridFromRows(c.rows, c.prior);
   const Momdp m = buildGridMomdp(w, GridModelParams{});
   const Belief prior = productBelief(std::vector<double>(w.numUncertain(), c.prior));
   SynthesisOptions ref, fac;
   ref.algorithm = PbviAlgorithm::kReference;
+  ref.value_tolerance = ref_value_tol;
   ref.max_belief_points = fac.max_belief_points = max_points;
   const StateId goal = w.stateOf(c.goal);
   const auto p_ref = synthesizeMomdpPolicy(m, {goal}, c.horizon, prior, {}, ref);
@@ -68,6 +69,13 @@ void expectSameValues(const Case& c, int max_points, double tol) {
 
 TEST(FactoredPbvi, MatchesTheReferenceSolverOnTheTestInstances) {
   for (const Case& c : cases()) expectSameValues(c, SynthesisOptions{}.max_belief_points, 1e-6);
+}
+
+// Today's solver (reference with exact value comparison, as before value_tolerance existed) on
+// the instances of pbvi_test.cpp.
+TEST(FactoredPbvi, MatchesTodaysSolverOnThePbviTestInstances) {
+  for (int i = 0; i < 2; ++i)
+    expectSameValues(cases()[i], SynthesisOptions{}.max_belief_points, 1e-6, 0.0);
 }
 
 // With every reachable belief a point both are exact, so they agree to rounding.
