@@ -11,7 +11,9 @@
 //     (PolicyLibrary) and the rest (allocation + local resolution), medians and totals.
 // Message volume is not measured here (the decentralized runtime is not part of this bench).
 //
-//   bench_scaling [--reps 3] [--steps 40] [--reference-up-to 4096] [--json FILE]
+//     Also the distribution of Obtain_partition component sizes (robots resolved together).
+//
+//   bench_scaling [--reps 3] [--steps 40] [--reference-up-to 4096] [--json FILE] [--loop-only]
 
 #include <time.h>
 
@@ -21,6 +23,7 @@
 #include <cstdio>
 #include <deque>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <random>
 
@@ -174,6 +177,7 @@ nlohmann::json loopCase(const Scenario& full, int robots, int steps) {
   std::vector<double> warm, synth_steps, all;
   double synth_total = 0.0;
   int collisions = 0;
+  std::map<size_t, long> cluster_sizes;  // Obtain_partition component size -> count over steps
   double c0 = threadCpu(), s0 = lib.synthesisSeconds();
   loop.start();
   for (int t = 0; t < steps; ++t) {
@@ -181,6 +185,7 @@ nlohmann::json loopCase(const Scenario& full, int robots, int steps) {
     const TraceStep rec = loop.step();
     const double dc = threadCpu() - c, ds = lib.synthesisSeconds() - sy;
     collisions += rec.vertex_collisions + rec.swap_collisions;
+    for (const auto& c : loop.currentPlan().components) ++cluster_sizes[c.size()];
     all.push_back(dc);
     if (ds > 0.0)
       synth_steps.push_back(ds);
@@ -193,7 +198,16 @@ nlohmann::json loopCase(const Scenario& full, int robots, int steps) {
               std::min(20, robots), 1e3 * median(warm), 1e3 * median(all), lib.synthesized(),
               lib.synthesized() ? synth_total / lib.synthesized() : 0.0, synth_total, total,
               loop.summary().tasks_paid, collisions);
+  std::string hist;
+  nlohmann::json jh = nlohmann::json::object();
+  for (const auto& [size, count] : cluster_sizes) {
+    hist += (hist.empty() ? "" : ", ") + std::to_string(size) + ": " + std::to_string(count);
+    jh[std::to_string(size)] = count;
+  }
+  std::printf("  cluster sizes (robots per local-resolution component: count over %d steps): %s\n",
+              steps, hist.c_str());
   return {{"robots", robots},
+          {"cluster_sizes", jh},
           {"tasks_alive", std::min(20, robots)},
           {"warm_step_ms_median", 1e3 * median(warm)},
           {"step_ms_median", 1e3 * median(all)},
@@ -210,12 +224,14 @@ nlohmann::json loopCase(const Scenario& full, int robots, int steps) {
 int main(int argc, char** argv) {
   CLI::App app{"Synthesis and closed-loop step against map and fleet size (issue 16)."};
   int reps = 3, steps = 40, reference_up_to = 4096;
+  bool loop_only = false;
   std::string json_path;
   app.add_option("--reps", reps, "repetitions of each synthesis");
   app.add_option("--steps", steps, "closed-loop steps per fleet size");
   app.add_option("--reference-up-to", reference_up_to,
                  "run the reference solver up to this many states");
   app.add_option("--json", json_path, "write the results as JSON");
+  app.add_flag("--loop-only", loop_only, "skip the synthesis part");
   CLI11_PARSE(app, argc, argv);
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   nlohmann::json out = {{"synthesis", nlohmann::json::array()}, {"loop", nlohmann::json::array()}};
@@ -224,15 +240,18 @@ int main(int argc, char** argv) {
       "2 threads wall / CPU s | reference CPU s | old/new | max dV | V_G / V_J "
       "|\n|---|---|---|---|---|---|---|---|---|---|\n");
   for (int n : {10, 16, 32, 48, 64}) {
+    if (loop_only) break;
     const GridWorld w = randomWorld(n, 4, 100 + n);
     out["synthesis"].push_back(
         synthesisCase("random " + std::to_string(n) + "x" + std::to_string(n), w, n, reps,
                       w.numStates() <= reference_up_to));
   }
-  const GridWorld w6 = randomWorld(64, 6, 164);
-  out["synthesis"].push_back(synthesisCase("random 64x64", w6, 64, reps, false));
   const Scenario wh = loadScenario(sourceDir() + "/scenarios/warehouse_50_robots.yaml");
-  out["synthesis"].push_back(synthesisCase("warehouse 161x63", wh.world, 80, reps, false));
+  if (!loop_only) {
+    const GridWorld w6 = randomWorld(64, 6, 164);
+    out["synthesis"].push_back(synthesisCase("random 64x64", w6, 64, reps, false));
+    out["synthesis"].push_back(synthesisCase("warehouse 161x63", wh.world, 80, reps, false));
+  }
   std::printf(
       "\n## Closed loop against fleet size (warehouse 161x63, %d steps)\n\n| robots | live tasks | "
       "warm step ms (median) | step ms (median) | policies | s / policy | synthesis s | CPU s | "
