@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <memory>
 #include <stdexcept>
 #include <vector>
 
@@ -69,9 +70,17 @@ class AlphaVectorPolicy : public TaskPolicy {
     const int k = selectPair(set, r, v, tol_, value_tol_);
     return {std::clamp(r[k], 0.0, 1.0), std::min(v[k], 0.0), set.action[k]};
   }
-  AlphaSet& at(int h, StateId s) { return sets_[static_cast<size_t>(h) * num_states_ + s]; }
   const AlphaSet& at(int h, StateId s) const {
-    return sets_[static_cast<size_t>(h) * num_states_ + s];
+    return *sets_[static_cast<size_t>(h) * num_states_ + s];
+  }
+  /// Stores the set of (h, s). Sets repeated over many (h, s) (goal states, G out of reach) are
+  /// shared: a policy holds (tf + 1) x |S| entries, hundreds of MB on a warehouse map.
+  void put(int h, StateId s, AlphaSet set) {
+    sets_[static_cast<size_t>(h) * num_states_ + s] =
+        std::make_shared<const AlphaSet>(std::move(set));
+  }
+  void share(int h, StateId s, std::shared_ptr<const AlphaSet> set) {
+    sets_[static_cast<size_t>(h) * num_states_ + s] = std::move(set);
   }
   const std::vector<bool>& goal() const { return goal_; }
 
@@ -79,7 +88,7 @@ class AlphaVectorPolicy : public TaskPolicy {
   int horizon_, num_states_;
   std::vector<bool> goal_;
   double tol_, value_tol_;
-  std::vector<AlphaSet> sets_;
+  std::vector<std::shared_ptr<const AlphaSet>> sets_;
 };
 
 }  // namespace dtpp::detail

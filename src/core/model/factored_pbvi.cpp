@@ -18,9 +18,9 @@ TaskPolicyPtr factoredPbvi(const Momdp& m, const std::vector<StateId>& goal, int
   const int ns = m.numStates(), ne = m.numEnvs();
   auto policy = std::make_shared<AlphaVectorPolicy>(
       horizon, ns, goalMask(m, goal), options.reach_tolerance, options.value_tolerance);
-  const AlphaSet reached = constantSet(ne, 1.0, m.idleAction());
-  const AlphaSet missed = constantSet(ne, 0.0, m.idleAction());
-  for (StateId s = 0; s < ns; ++s) policy->at(0, s) = policy->isGoal(s) ? reached : missed;
+  const auto reached = std::make_shared<const AlphaSet>(constantSet(ne, 1.0, m.idleAction()));
+  const auto missed = std::make_shared<const AlphaSet>(constantSet(ne, 0.0, m.idleAction()));
+  for (StateId s = 0; s < ns; ++s) policy->share(0, s, policy->isGoal(s) ? reached : missed);
   if (horizon == 0) return policy;
   const FactoredModel model = buildFactoredModel(m);
   const Eigen::MatrixXd points =
@@ -32,11 +32,11 @@ TaskPolicyPtr factoredPbvi(const Momdp& m, const std::vector<StateId>& goal, int
   for (int h = 1; h <= horizon; ++h)
     parallelFor(ns, threads, 16, [&](int s) {
       if (policy->isGoal(s))
-        policy->at(h, s) = reached;
+        policy->share(h, s, reached);
       else if (dist[s] > h)  // G out of reach in h steps under any environment
-        policy->at(h, s) = missed;
+        policy->share(h, s, missed);
       else
-        policy->at(h, s) = backup.run(*policy, h, s);
+        policy->put(h, s, backup.run(*policy, h, s));
     });
   return policy;
 }

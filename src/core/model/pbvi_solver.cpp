@@ -175,7 +175,7 @@ TaskPolicyPtr referencePbvi(const Momdp& m, const std::vector<StateId>& goal, in
   auto policy = std::make_shared<AlphaVectorPolicy>(
       horizon, ns, goalMask(m, goal), options.reach_tolerance, options.value_tolerance);
   for (StateId s = 0; s < ns; ++s)
-    policy->at(0, s) = constantSet(ne, policy->isGoal(s) ? 1.0 : 0.0, m.idleAction());
+    policy->put(0, s, constantSet(ne, policy->isGoal(s) ? 1.0 : 0.0, m.idleAction()));
   const Eigen::MatrixXd points = detail::collectBeliefPoints(
       m, initial, start_states, horizon, options.max_belief_points, options.belief_merge_distance);
   const ModelCache cache = buildCache(m);
@@ -186,11 +186,11 @@ TaskPolicyPtr referencePbvi(const Momdp& m, const std::vector<StateId>& goal, in
   for (int h = 1; h <= horizon; ++h)
     for (StateId s = 0; s < ns; ++s) {
       if (policy->isGoal(s))
-        policy->at(h, s) = constantSet(ne, 1.0, m.idleAction());
+        policy->put(h, s, constantSet(ne, 1.0, m.idleAction()));
       else if (dist[s] > h)  // G out of reach in h steps under any environment
-        policy->at(h, s) = constantSet(ne, 0.0, m.idleAction());
+        policy->put(h, s, constantSet(ne, 0.0, m.idleAction()));
       else
-        policy->at(h, s) = backup.run(*policy, h, s);
+        policy->put(h, s, backup.run(*policy, h, s));
     }
   return policy;
 }
