@@ -1,5 +1,7 @@
 #include "scenario_map.hpp"
 
+#include "dtpp/core/input_limits.hpp"
+
 namespace dtpp::detail {
 namespace {
 
@@ -32,6 +34,11 @@ GridWorld parseMapWorld(const YamlReader& scenario, const std::string& scenario_
   const OccupancyGrid g = loadMap(scenario.child("map"), scenario_file, cell_size);
   frame = g.frame;
   const size_t n = static_cast<size_t>(g.width) * g.height;
+  // The same bound as a 'grid:' scenario (input_limits.hpp), checked before anything is allocated.
+  if (n > static_cast<size_t>(limits::kGridCells))
+    scenario.child("map").fail("gives a " + std::to_string(g.width) + "x" +
+                               std::to_string(g.height) + " planning grid, larger than the limit of " +
+                               std::to_string(limits::kGridCells) + " cells");
   std::vector<CellKind> kinds(n, CellKind::kFree);
   std::vector<bool> truth(n, false);
   std::vector<double> prior(n, 0.5);
