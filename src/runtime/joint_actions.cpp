@@ -4,6 +4,7 @@
 #include <climits>
 
 #include "dtpp/comm/digest.hpp"
+#include "dtpp/core/error.hpp"
 #include "dtpp/core/expected_reward.hpp"
 #include "dtpp/runtime/hold_back.hpp"
 
@@ -144,7 +145,11 @@ ActionId JointActions::intendedAction(const RuntimeTeamState& s, const Assignmen
   for (const auto& component : components(s, pc)) {
     if (std::find(component.begin(), component.end(), d) == component.end()) continue;
     if (component.size() < 2) return own;
-    return resolveJoint(s, pc, a, component, nullptr).at(d);
+    try {
+      return resolveJoint(s, pc, a, component, nullptr).at(d);
+    } catch (const ProtocolViolation&) {
+      return own;  // what act() fell back to at that step (cells reported twice)
+    }
   }
   return own;
 }

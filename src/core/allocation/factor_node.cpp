@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "dtpp/core/error.hpp"
+
 namespace dtpp {
 
 namespace {
@@ -50,8 +52,8 @@ void FactorNode::receive(const QMessage& message) {
     throw std::invalid_argument("FactorNode " + std::to_string(task_) +
                                 ": q message addressed to task " + std::to_string(message.task));
   const int bit = table_.indexOf(message.agent);
-  if (bit < 0)
-    throw std::invalid_argument("FactorNode " + std::to_string(task_) +
+  if (bit < 0)  // q messages come from peers (issue 13)
+    throw ProtocolViolation("FactorNode " + std::to_string(task_) +
                                 ": q message from non-candidate agent " +
                                 std::to_string(message.agent));
   q_delta_[bit] = message.delta();

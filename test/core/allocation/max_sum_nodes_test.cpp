@@ -128,7 +128,7 @@ TEST(Nodes, RejectMisaddressedMessages) {
   EXPECT_THROW(VariableNode(1, {}, 1.0), std::invalid_argument);
   FactorNode f(2, FactorTable({1}, {0.0, 1.0}));
   EXPECT_THROW(f.receive(QMessage{1, 3, 0, 0}), std::invalid_argument);
-  EXPECT_THROW(f.receive(QMessage{5, 2, 0, 0}), std::invalid_argument);
+  EXPECT_THROW(f.receive(QMessage{5, 2, 0, 0}), ProtocolViolation);  // peer data: issue 13
   EXPECT_THROW(f.value({5}), std::invalid_argument);
   EXPECT_DOUBLE_EQ(f.value({1}), 1.0);
   EXPECT_THROW(FactorNode(2, FactorTable(), -0.1), std::invalid_argument);
