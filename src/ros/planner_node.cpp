@@ -50,6 +50,11 @@ nlohmann::json countersJson(const ChannelCounters& c) {
           {"dropped_bad_fingerprint", c.dropped_bad_fingerprint},
           {"dropped_out_of_range", c.dropped_out_of_range},
           {"dropped_injected", c.dropped_injected},
+          {"dropped_unauthenticated", c.dropped_unauthenticated},
+          {"dropped_bad_mac", c.dropped_bad_mac},
+          {"dropped_replayed", c.dropped_replayed},
+          {"dropped_stale", c.dropped_stale},
+          {"dropped_queue_overflow", c.dropped_queue_overflow},
           {"sequence_gaps", c.sequence_gaps}};
 }
 
