@@ -85,7 +85,9 @@ TEST(SceneMarkers, LegendLabelsAreTextMarkers) {
   std::map<int, std::string> labels;
   for (const SceneMarker& m : sceneLayerMarkers(st, {SceneLayer::kRobots})) {
     // rviz warns "Non-empty text is ignored" for text on any other marker type.
-    if (!m.text.empty()) EXPECT_EQ(m.type, MarkerType::kTextViewFacing) << m.ns << "/" << m.id;
+    if (!m.text.empty()) {
+      EXPECT_EQ(m.type, MarkerType::kTextViewFacing) << m.ns << "/" << m.id;
+    }
     if (m.ns == kLegendNs) labels[m.id] = m.text;
   }
   EXPECT_EQ(labels[1], "R1 segway \u2192 task 7");
