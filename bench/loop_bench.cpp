@@ -28,37 +28,25 @@
 #include <string>
 #include <vector>
 
-#include "dtpp/core/scenario_models.hpp"
+#include "bench_clock.hpp"
 #include "dtpp/core/allocation/exact_solver.hpp"
 #include "dtpp/core/loop/closed_loop.hpp"
+#include "dtpp/core/scenario_models.hpp"
 #include "dtpp/core/task_synthesis.hpp"
 
 namespace {
 
 using namespace dtpp;
 
-// The repository, from this file's compile-time path (bench/loop_bench.cpp).
+using bench::median;
 std::string sourceDir() {
-  const std::string f = __FILE__;
-  const size_t p = f.rfind("/bench/");
-  return p == std::string::npos ? "." : f.substr(0, p);
+  return bench::sourceDir(__FILE__);
 }
-
 double cpuNow() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+  return bench::threadCpuSeconds();
 }
-
 double wallNow() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+  return bench::wallSeconds();
 }
 
 struct MeanCi {

@@ -27,6 +27,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "bench_clock.hpp"
 #include "dtpp/core/loop/closed_loop.hpp"
 #include "dtpp/core/scenario_models.hpp"
 #include "dtpp/core/task_synthesis.hpp"
@@ -35,28 +36,20 @@ namespace {
 
 using namespace dtpp;
 
+using bench::median;
+using bench::processCpuSeconds;
+using bench::threadCpuSeconds;
 std::string sourceDir() {
-  const std::string f = __FILE__;
-  const size_t p = f.rfind("/bench/");
-  return p == std::string::npos ? "." : f.substr(0, p);
+  return bench::sourceDir(__FILE__);
 }
 double threadCpu() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+  return threadCpuSeconds();
 }
 double processCpu() {
-  timespec ts;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+  return processCpuSeconds();
 }
 double wall() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
+  return bench::wallSeconds();
 }
 
 // BFS distances over free cells from `from` (-1 unreachable).

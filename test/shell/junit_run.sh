@@ -20,7 +20,8 @@ xml, name, rc, elapsed, log = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.ar
 text = "".join(open(log, errors="replace").readlines()[-200:])
 body = "" if rc == 0 else f'<failure message="exit status {rc}">{escape(text)}</failure>'
 with open(xml, "w") as f:
-    f.write(f'<?xml version="1.0"?>\n<testsuite name="{name}" tests="1" failures="{int(rc != 0)}">'
+    f.write(f'<?xml version="1.0"?>\n<testsuite name="{name}" tests="1" failures="{int(rc != 0)}" '
+            f'errors="0" skipped="0">'
             f'<testcase classname="shell" name="{name}" time="{elapsed}">{body}'
             f'<system-out>{escape(text)}</system-out></testcase></testsuite>\n')
 PY
