@@ -22,6 +22,7 @@ find_package(catkin REQUIRED COMPONENTS
   roscpp rospy std_msgs std_srvs geometry_msgs nav_msgs visualization_msgs tf2 tf2_ros message_generation)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
+find_package(PNG REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -38,16 +39,17 @@ endif()
 # Exported to downstream packages (find_package(catkin REQUIRED COMPONENTS dtpp)): the ROS-free
 # core libraries, static, listed users first so that a static link resolves, and what their
 # headers and code need: Eigen's headers and yaml-cpp (absolute path: a downstream package need
-# not find yaml-cpp itself). test/downstream checks it against the devel and install spaces.
+# not find yaml-cpp itself), and libpng (dtpp_model reads map_server PNG maps). test/downstream checks it against the devel and install spaces.
 set(DTPP_EXPORTED_LIBRARIES dtpp_loop dtpp_allocation dtpp_local dtpp_model)
 get_target_property(dtpp_yaml_cpp_location yaml-cpp LOCATION)
 set(dtpp_yaml_cpp_LIBRARIES ${dtpp_yaml_cpp_location})
 set(dtpp_eigen_INCLUDE_DIRS ${EIGEN3_INCLUDE_DIRS})
+set(dtpp_png_LIBRARIES ${PNG_LIBRARIES})
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${DTPP_EXPORTED_LIBRARIES}
   CATKIN_DEPENDS roscpp rospy std_msgs std_srvs geometry_msgs nav_msgs visualization_msgs tf2 tf2_ros message_runtime
-  DEPENDS dtpp_eigen dtpp_yaml_cpp)
+  DEPENDS dtpp_eigen dtpp_yaml_cpp dtpp_png)
 catkin_install_python(PROGRAMS scripts/task_generator.py scripts/compare_records.py scripts/plot_trace.py scripts/plot_montecarlo.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # Each module owns one fragment in cmake/modules/ (NN_name.cmake, included in order), so that

@@ -22,6 +22,8 @@ def main():
         with open(path) as f:
             for line in f:
                 r = json.loads(line)
+                if "t" not in r:  # the planner's final status line ("done": true)
+                    continue
                 key = (r["t"], r["robot"])
                 if key not in offline:
                     continue

@@ -19,9 +19,15 @@
   <arg name="checker_timeout" default="270"/>
   <arg name="key" default="/tmp/$(anon dtpp_attack_key).key"/>
   <arg name="key_cmd" value="$(find dtpp)/test/attacks/team_key.sh $(arg key)"/>
+  <arg name="records" default="/tmp/dtpp_attack_$(arg mode)_$(anon run)"/>
+  <!-- Time-outs scale with DTPP_TEST_TIME_SCALE (default 1); the checker scales its own. -->
+  <arg name="scale" default="$(optenv DTPP_TEST_TIME_SCALE 1)"/>
   <node pkg="dtpp" type="kinematic_simulator_node" name="simulator">
     <param name="scenario" value="$(arg scenario)"/> <param name="seed" value="$(arg seed)"/>
     <param name="step_timeout" value="$(arg step_timeout)"/>
+    <!-- No step before this checker and every planner observe every robot. -->
+    <param name="wait_for_subscribers" value="/robot_1/observation=2,/robot_2/observation=2,/robot_3/observation=2"/>
+    <param name="subscriber_timeout" value="$(eval 120 * float(arg('scale')))"/>
   </node>
   <node pkg="dtpp" type="attack_node" name="attack" output="screen">
     <param name="scenario" value="$(arg scenario)"/> <param name="seed" value="$(arg seed)"/>
@@ -29,28 +35,31 @@
     <param name="count" value="$(arg count)"/> <param name="rate" value="$(arg rate)"/>
     <param name="duration" value="$(arg duration)"/>
   </node>
-  <arg name="late" default="bash -c 'sleep 2; exec &quot;$0&quot; &quot;$@&quot;'"/>
-  <node pkg="dtpp" type="planner_node" name="planner_1" launch-prefix="$(arg late)">
+  <node pkg="dtpp" type="planner_node" name="planner_1">
     <param name="robot_id" value="1"/> <param name="scenario" value="$(arg scenario)"/>
+    <param name="record" value="$(arg records)_1.jsonl"/>
     <param name="steps" value="$(arg steps)"/> <param name="seed" value="$(arg seed)"/>
     <param name="lcm_url" value="$(arg lcm_url)"/> <param name="member_timeout" value="5"/>
     <param if="$(arg auth)" name="team_key_file" command="$(arg key_cmd)"/>
   </node>
-  <node pkg="dtpp" type="planner_node" name="planner_2" launch-prefix="$(arg late)">
+  <node pkg="dtpp" type="planner_node" name="planner_2">
     <param name="robot_id" value="2"/> <param name="scenario" value="$(arg scenario)"/>
+    <param name="record" value="$(arg records)_2.jsonl"/>
     <param name="steps" value="$(arg steps)"/> <param name="seed" value="$(arg seed)"/>
     <param name="lcm_url" value="$(arg lcm_url)"/> <param name="member_timeout" value="5"/>
     <param if="$(arg auth)" name="team_key_file" command="$(arg key_cmd)"/>
   </node>
-  <node pkg="dtpp" type="planner_node" name="planner_3" launch-prefix="$(arg late)">
+  <node pkg="dtpp" type="planner_node" name="planner_3">
     <param name="robot_id" value="3"/> <param name="scenario" value="$(arg scenario)"/>
+    <param name="record" value="$(arg records)_3.jsonl"/>
     <param name="die_at_step" value="$(arg die)"/>
     <param name="steps" value="$(arg steps)"/> <param name="seed" value="$(arg seed)"/>
     <param name="lcm_url" value="$(arg lcm_url)"/> <param name="member_timeout" value="5"/>
     <param if="$(arg auth)" name="team_key_file" command="$(arg key_cmd)"/>
   </node>
-  <test test-name="$(arg mode)" pkg="dtpp" type="fault_checker" time-limit="$(arg time_limit)">
+  <test test-name="$(arg mode)" pkg="dtpp" type="fault_checker" time-limit="$(eval float(arg('time_limit')) * float(arg('scale')))">
     <param name="scenario" value="$(arg scenario)"/> <param name="seed" value="$(arg seed)"/>
+    <param name="records" value="$(arg records)_1.jsonl,$(arg records)_2.jsonl,$(arg records)_3.jsonl"/>
     <param name="steps" value="$(arg steps)"/> <param name="exact" value="$(arg exact)"/>
     <param name="dead" value="3" unless="$(eval arg('die') &lt; 0)"/>
     <param name="timeout" value="$(arg checker_timeout)"/>

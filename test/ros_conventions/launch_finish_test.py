@@ -38,7 +38,10 @@ class LaunchFinish(unittest.TestCase):
         self.assertNotIn("has died", out)
         for rid in (1, 2):
             with open("%s_%d.jsonl" % (record, rid)) as f:
-                self.assertEqual([json.loads(l)["t"] for l in f], list(range(12)))
+                lines = [json.loads(l) for l in f]
+            # Steps 0..11, then the planner's final status (a normal finish).
+            self.assertEqual([l["t"] for l in lines[:-1]], list(range(12)))
+            self.assertTrue(lines[-1].get("done"), lines[-1])
         with rosbag.Bag(bag) as b:
             topics = b.get_type_and_topic_info().topics
         for t in ["/dtpp/steps", "/dtpp/grid", "/dtpp/belief", "/dtpp/markers", "/tf",

@@ -82,9 +82,11 @@ def read_last_record(path):
         return None
     for line in reversed(lines):
         try:
-            return json.loads(line)
+            r = json.loads(line)
         except ValueError:
             continue
+        if "t" in r:  # a step line, not the final status
+            return r
     return None
 
 

@@ -36,7 +36,7 @@ def complete_records(path, steps):
                     r = json.loads(line)
                 except ValueError:
                     continue
-                if r["t"] <= steps:
+                if "t" in r and r["t"] <= steps:  # not the final status line
                     out.append(r)
     except OSError:
         pass
