@@ -37,10 +37,10 @@
 #include <thread>
 #include <vector>
 
-#include "dtpp/core/scenario_models.hpp"
 #include "dtpp/comm/lcm_transport.hpp"
 #include "dtpp/comm/multicast_route.hpp"
 #include "dtpp/core/error.hpp"
+#include "dtpp/core/scenario_models.hpp"
 #include "dtpp/core/task_synthesis.hpp"
 #include "dtpp/runtime/kinematic_world.hpp"
 #include "dtpp/runtime/planner_runtime.hpp"

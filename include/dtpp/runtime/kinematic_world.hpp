@@ -16,7 +16,6 @@
 
 namespace dtpp {
 
-
 class KinematicWorld {
  public:
   KinematicWorld(const Scenario& scenario, std::uint64_t seed);

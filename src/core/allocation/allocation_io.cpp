@@ -24,8 +24,8 @@ class Reader {
 
   [[noreturn]] void fail(const std::string& field, const json& value,
                          const std::string& what) const {
-    throw InputError(source_, field, value.is_null() ? std::string("missing") : jsonValueText(value),
-                     what);
+    throw InputError(source_, field,
+                     value.is_null() ? std::string("missing") : jsonValueText(value), what);
   }
 
   void onlyKeys(const json& object, const std::string& field,
@@ -107,7 +107,8 @@ AllocationProblem parseAllocationInstance(const std::string& json_text, const st
     task.id = in.integer(id, field + ".id");
     if (task.id == std::numeric_limits<std::int32_t>::min())
       in.fail(field + ".id", id, "reserved: the team wire's 'no task' value");
-    const json& reward = in.array(in.member(t, field, "reward"), field + ".reward", limits::kRewardLength);
+    const json& reward =
+        in.array(in.member(t, field, "reward"), field + ".reward", limits::kRewardLength);
     for (size_t n = 0; n < reward.size(); ++n)
       task.reward.push_back(in.number(reward[n], indexed(field + ".reward", n)));
     const json& arrived = in.member(t, field, "arrived", false);

@@ -54,8 +54,8 @@ void FactorNode::receive(const QMessage& message) {
   const int bit = table_.indexOf(message.agent);
   if (bit < 0)  // q messages come from peers (issue 13)
     throw ProtocolViolation("FactorNode " + std::to_string(task_) +
-                                ": q message from non-candidate agent " +
-                                std::to_string(message.agent));
+                            ": q message from non-candidate agent " +
+                            std::to_string(message.agent));
   q_delta_[bit] = message.delta();
 }
 

@@ -29,7 +29,7 @@ std::shared_ptr<const Scenario> withoutGenerator(const Scenario& s) {
 }  // namespace
 
 SharedTeamState::SharedTeamState(const Scenario& scenario, const Momdp& execution_model,
-                                   PolicyLibrary& library, std::uint64_t seed, bool internal_tasks)
+                                 PolicyLibrary& library, std::uint64_t seed, bool internal_tasks)
     : scenario_(mixedScenario(scenario, seed, internal_tasks)),
       book_scenario_(withoutGenerator(*scenario_)),
       execution_model_(&execution_model),
@@ -175,9 +175,9 @@ bool SharedTeamState::addTask(const TaskSpec& task) {
 }
 
 void SharedTeamState::restore(Time t, const std::map<AgentId, Cell>& cells,
-                               const std::set<AgentId>& alive,
-                               const std::map<AgentId, std::vector<Cell>>& departed,
-                               const Belief& belief, const std::vector<TaskWithArrivals>& tasks) {
+                              const std::set<AgentId>& alive,
+                              const std::map<AgentId, std::vector<Cell>>& departed,
+                              const Belief& belief, const std::vector<TaskWithArrivals>& tasks) {
   const GridWorld& world = scenario_->world;
   if (t < 0) throw std::invalid_argument("state transfer: negative time");
   if (belief.size() != belief_.size()) throw std::invalid_argument("state transfer: belief size");

@@ -40,8 +40,7 @@ void checkGridSize(const YamlReader& grid, std::int64_t width, std::int64_t heig
   if (width < 1) grid.item(0).fail("the first row is empty");
   if (width * height > limits::kGridCells)
     grid.fail("a " + std::to_string(width) + "x" + std::to_string(height) +
-              " grid is larger than the limit of " + std::to_string(limits::kGridCells) +
-              " cells");
+              " grid is larger than the limit of " + std::to_string(limits::kGridCells) + " cells");
 }
 
 void checkTaskTimes(const YamlReader& t, const TaskSpec& task) {

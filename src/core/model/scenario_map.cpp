@@ -37,7 +37,8 @@ GridWorld parseMapWorld(const YamlReader& scenario, const std::string& scenario_
   // The same bound as a 'grid:' scenario (input_limits.hpp), checked before anything is allocated.
   if (n > static_cast<size_t>(limits::kGridCells))
     scenario.child("map").fail("gives a " + std::to_string(g.width) + "x" +
-                               std::to_string(g.height) + " planning grid, larger than the limit of " +
+                               std::to_string(g.height) +
+                               " planning grid, larger than the limit of " +
                                std::to_string(limits::kGridCells) + " cells");
   std::vector<CellKind> kinds(n, CellKind::kFree);
   std::vector<bool> truth(n, false);

@@ -23,7 +23,7 @@ struct EpisodeSummary {
   int swap_collisions = 0;
   int steps = 0;
   int tasks_seen = 0;
-  int tasks_paid = 0;  ///< tasks that reached tf with a positive reward
+  int tasks_paid = 0;                        ///< tasks that reached tf with a positive reward
   std::vector<double> expected_pure_reward;  ///< per t
 };
 
@@ -57,8 +57,8 @@ class ClosedLoop {
   const EpisodeSummary& summary() const { return summary_; }
 
  private:
-  TraceStep record(const std::map<AgentId, ActionId>* actions,
-                   std::vector<CollectedReward> rewards, int vertex, int swap);
+  TraceStep record(const std::map<AgentId, ActionId>* actions, std::vector<CollectedReward> rewards,
+                   int vertex, int swap);
 
   TeamState state_;
   TeamPlanner planner_;

@@ -55,9 +55,10 @@ struct PlanningCells {
 
 class SharedTeamState {
  public:
-  /// `scenario` is copied with its generator seed mixed with `seed` (withGeneratorSeed). internal_tasks = false: the scenario's task list and generator are ignored and
-  /// tasks come only from addTask() (external task source). The model and library must outlive
-  /// the state and its copies.
+  /// `scenario` is copied with its generator seed mixed with `seed` (withGeneratorSeed).
+  /// internal_tasks = false: the scenario's task list and generator are ignored and tasks come only
+  /// from addTask() (external task source). The model and library must outlive the state and its
+  /// copies.
   SharedTeamState(const Scenario& scenario, const Momdp& execution_model, PolicyLibrary& library,
                   std::uint64_t seed, bool internal_tasks);
   SharedTeamState(const SharedTeamState& other);

@@ -13,9 +13,9 @@ namespace dtpp {
 
 /// The outcome of one step as every robot sees it once the step barrier completes.
 struct StepOutcome {
-  std::map<AgentId, ActionId> actions;       ///< a_t per robot
-  std::map<AgentId, Cell> cells;             ///< s_{t+1} per robot
-  std::map<AgentId, ObsId> observations;     ///< o_{t+1} per robot
+  std::map<AgentId, ActionId> actions;    ///< a_t per robot
+  std::map<AgentId, Cell> cells;          ///< s_{t+1} per robot
+  std::map<AgentId, ObsId> observations;  ///< o_{t+1} per robot
 };
 
 struct StepEffects {

@@ -1,7 +1,7 @@
 #pragma once
 // Reader of dtpp_run's trace (JSON Lines, one object per time t; schema in trace.hpp, format in
-// docs/render.md and README "Traces"). Only the fields the renderer draws are required; the others are read when
-// present and type-checked.
+// docs/render.md and README "Traces"). Only the fields the renderer draws are required; the others
+// are read when present and type-checked.
 
 #include <optional>
 #include <string>
