@@ -175,10 +175,15 @@ class RvizScreenshot(unittest.TestCase):
                                       capture_output=True, timeout=60)
                 if shot.returncode == 0 and os.path.exists(cfg_path):
                     img = read_ppm(shot.stdout)
-                    with open(cfg_path) as f:
-                        result = self.analyse(img, yaml.safe_load(f))
-                    if result["complete"]:
-                        break
+                    try:  # rviz itself may be rewriting its config file right now
+                        with open(cfg_path) as f:
+                            cfg = yaml.safe_load(f)
+                    except yaml.YAMLError:
+                        cfg = None
+                    if isinstance(cfg, dict) and "Window Geometry" in cfg:
+                        result = self.analyse(img, cfg)
+                        if result["complete"]:
+                            break
                 time.sleep(1.0)  # polls the picture; the assertions below decide
         finally:
             rviz.send_signal(signal.SIGINT)
