@@ -8,7 +8,8 @@ find_package(PNG REQUIRED)
 # Two libraries: dtpp_scene, the scene description (grid scenes, robot markers, camera, traces;
 # Eigen and JSON only), which the ROS marker nodes and planner_node use; dtpp_render, the pixels
 # (OSMesa, FreeType, libpng), which only the renderer tool and snapshot_node link.
-set(DTPP_RENDER_GL_SOURCES contact_sheet image offscreen_renderer render_job text_rasterizer)
+set(DTPP_RENDER_GL_SOURCES contact_sheet gl_primitives image marker_drawer offscreen_renderer overlay
+                           render_job text_rasterizer)
 file(GLOB dtpp_scene_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/render/*.cpp)
 set(dtpp_render_sources)
 foreach(name ${DTPP_RENDER_GL_SOURCES})
