@@ -104,6 +104,14 @@ const TextRasterizer::Glyph& TextRasterizer::glyph(char32_t code, int pixel_size
   return cache_.emplace(key, std::move(g)).first->second;
 }
 
+long TextRasterizer::kerning(unsigned prev, const Glyph& g, int pixel_size) {
+  if (!prev || !g.index || !FT_HAS_KERNING(ft_->face)) return 0;
+  ft_->setSize(pixel_size);
+  FT_Vector k;
+  FT_Get_Kerning(ft_->face, prev, g.index, FT_KERNING_DEFAULT, &k);
+  return k.x;
+}
+
 TextExtent TextRasterizer::measure(const std::string& utf8, int pixel_size) {
   pixel_size = std::max(pixel_size, 1);
   TextExtent e;
@@ -112,12 +120,7 @@ TextExtent TextRasterizer::measure(const std::string& utf8, int pixel_size) {
   unsigned prev = 0;
   for (char32_t c : text) {
     const Glyph& g = glyph(c, pixel_size);
-    if (prev && g.index && FT_HAS_KERNING(ft_->face)) {
-      ft_->setSize(pixel_size);
-      FT_Vector k;
-      FT_Get_Kerning(ft_->face, prev, g.index, FT_KERNING_DEFAULT, &k);
-      pen += k.x;
-    }
+    pen += kerning(prev, g, pixel_size);
     pen += g.advance;
     prev = g.index;
   }
@@ -155,12 +158,7 @@ void TextRasterizer::draw(Image& image, const std::string& utf8, double x, doubl
   unsigned prev = 0;
   for (char32_t c : text) {
     const Glyph& g = glyph(c, pixel_size);
-    if (prev && g.index && FT_HAS_KERNING(ft_->face)) {
-      ft_->setSize(pixel_size);
-      FT_Vector k;
-      FT_Get_Kerning(ft_->face, prev, g.index, FT_KERNING_DEFAULT, &k);
-      pen += k.x;
-    }
+    pen += kerning(prev, g, pixel_size);
     const int gx = static_cast<int>((pen + 32) >> 6) + g.left - mx0;
     const int gy = base - g.top - my0;
     for (int row = 0; row < g.rows; ++row)

@@ -40,6 +40,28 @@ class Section {
     if (ok && !ok(v)) throw InputError(file_, full(key), text(n), what);
     *out = v;
   }
+  // The common checks, with their standard messages.
+  void positive(const std::string& key, double* out) {
+    number(
+        key, out, [](double v) { return v > 0.0; }, "must be > 0");
+  }
+  void nonNegative(const std::string& key, double* out) {
+    number(
+        key, out, [](double v) { return v >= 0.0; }, "must be >= 0");
+  }
+  void finite(const std::string& key, double* out) {
+    number(
+        key, out, [](double v) { return std::isfinite(v); }, "must be finite");
+  }
+  void integerIn(const std::string& key, int* out, int lo, int hi) {
+    integer(
+        key, out, [=](int v) { return v >= lo && v <= hi; },
+        ("must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]").c_str());
+  }
+  void integerAtLeast(const std::string& key, int* out, int lo) {
+    integer(
+        key, out, [=](int v) { return v >= lo; }, ("must be >= " + std::to_string(lo)).c_str());
+  }
   void boolean(const std::string& key, bool* out) {
     YAML::Node n = take(key);
     if (n) *out = scalar<bool>(n, key);
@@ -115,7 +137,6 @@ class Section {
 
 const auto kPositive = [](double v) { return v > 0.0; };
 const auto kNonNegative = [](double v) { return v >= 0.0; };
-const auto kFinite = [](double v) { return std::isfinite(v); };
 
 YAML::Node parseText(const std::string& text, const std::string& source) {
   try {
@@ -133,118 +154,107 @@ std::string readFile(const std::string& path) {
   return s.str();
 }
 
+void parseSegwayModel(Section s, SegwayParams& p) {
+  s.positive("m_b", &p.m_b);
+  s.positive("m_w", &p.m_w);
+  s.positive("J_w", &p.J_w);
+  s.finite("a2", &p.a2);
+  s.number("c2", &p.c2, kPositive, "must be > 0 (CoM above the axle)");
+  s.positive("A2", &p.A2);
+  s.positive("B2", &p.B2);
+  s.positive("C2", &p.C2);
+  s.positive("K", &p.K);
+  s.positive("r", &p.r);
+  s.positive("L", &p.L);
+  s.positive("g", &p.g);
+  s.positive("friction_eps", &p.friction_eps);
+  s.nonNegative("friction_coulomb", &p.friction_coulomb);
+  s.nonNegative("friction_viscous", &p.friction_viscous);
+  s.finish();
+}
+
+void parseSegwayBody(Section s, SegwayBodyParams& b, double wheel_radius,
+                     const std::string& source) {
+  s.positive("wheel_diameter_inertia", &b.wheel_diameter_inertia);
+  s.positive("hull_depth", &b.hull_depth);
+  s.positive("hull_width", &b.hull_width);
+  s.nonNegative("hull_bottom", &b.hull_bottom);
+  s.positive("hull_top", &b.hull_top);
+  s.positive("head_radius", &b.head_radius);
+  s.positive("motor_input_limit", &b.motor_input_limit);
+  s.nonNegative("wheel_friction", &b.wheel_friction);
+  s.positive("fall_pitch", &b.fall_pitch);
+  s.finish();
+  if (b.hull_bottom >= wheel_radius) {
+    throw InputError(source, "body.hull_bottom", std::to_string(b.hull_bottom),
+                     "must be below the wheel radius (the hull would touch the ground)");
+  }
+}
+
+// The QP back ends and the balance fallback (sub-sections of mpc), in file order.
+void parseMpcSolvers(Section& s, SegwayMpcParams& m) {
+  Section qp = s.sub("qp");
+  qp.integerAtLeast("max_iterations", &m.qp.max_iterations, 1);
+  qp.positive("tolerance", &m.qp.tolerance);
+  qp.number("max_cpu_time", &m.qp.max_cpu_time, kNonNegative, "must be >= 0 (0 = off)");
+  qp.boolean("warm_start", &m.qp.warm_start);
+  qp.boolean("mehrotra", &m.qp.mehrotra);
+  qp.finish();
+  Section slsqp = s.sub("slsqp");
+  slsqp.integerAtLeast("max_rounds", &m.slsqp.max_rounds, 1);
+  slsqp.integerAtLeast("max_evaluations", &m.slsqp.max_evaluations, 2);
+  slsqp.positive("tolerance", &m.slsqp.tolerance);
+  slsqp.positive("feasibility", &m.slsqp.feasibility);
+  slsqp.finish();
+  Section balance = s.sub("balance");
+  std::array<double, 5> q{};
+  for (int i = 0; i < 5; ++i) q[i] = m.balance.Q[i];
+  balance.array("Q", &q, kNonNegative, "must be >= 0");
+  for (int i = 0; i < 5; ++i) m.balance.Q[i] = q[i];
+  balance.positive("R", &m.balance.R);
+  balance.finish();
+}
+
+void parseSegwayMpc(Section s, SegwayMpcParams& m, const std::string& source) {
+  s.integerIn("horizon", &m.horizon, 2, 400);
+  s.positive("dt", &m.dt);
+  s.positive("input_limit", &m.input_limit);
+  s.array("Q", &m.Q, kNonNegative, "must be >= 0");
+  s.array("Qf", &m.Qf, kNonNegative, "must be >= 0");
+  s.array("R", &m.R, kPositive, "must be > 0 (the QP must stay strictly convex in u)");
+  s.nonNegative("Q_rate", &m.Q_rate);
+  s.nonNegative("Q_diff", &m.Q_diff);
+  s.array("state_bounds", &m.state_bounds, kPositive, "must be > 0");
+  s.nonNegative("box_tightening", &m.box_tightening);
+  s.array("bound_tightening", &m.bound_tightening, kNonNegative, "must be >= 0");
+  s.boolean("shrink_terminal_horizon", &m.shrink_terminal_horizon);
+  s.number("box_penalty_l1", &m.box_penalty_l1, kNonNegative, "must be >= 0 (0 = hard boxes)");
+  s.nonNegative("box_penalty_l2", &m.box_penalty_l2);
+  s.integerAtLeast("min_terminal_horizon", &m.min_terminal_horizon, 1);
+  const int backend = s.choice("qp_solver", {"slsqp", "ipopt"});
+  if (backend >= 0) m.backend = backend == 0 ? MpcQpBackend::kSlsqp : MpcQpBackend::kIpopt;
+  s.integerIn("sqp_iterations", &m.sqp_iterations, 1, 20);
+  s.integerAtLeast("fallback_plan_steps", &m.fallback_plan_steps, 0);
+  parseMpcSolvers(s, m);
+  s.finish();
+  if (m.backend == MpcQpBackend::kSlsqp && m.box_penalty_l1 > 0.0 && !(m.box_penalty_l2 > 0.0)) {
+    throw InputError(source, "mpc.box_penalty_l2", std::to_string(m.box_penalty_l2),
+                     "must be > 0 with soft boxes and qp_solver slsqp");
+  }
+  if (m.min_terminal_horizon > m.horizon) {
+    throw InputError(source, "mpc.min_terminal_horizon", std::to_string(m.min_terminal_horizon),
+                     "must not exceed mpc.horizon");
+  }
+}
+
 }  // namespace
 
 SegwayConfig parseSegwayConfig(const std::string& yaml_text, const std::string& source) {
   SegwayConfig c;
   Section root(parseText(yaml_text, source), source, "");
-  {
-    Section s = root.sub("model");
-    SegwayParams& p = c.model;
-    s.number("m_b", &p.m_b, kPositive, "must be > 0");
-    s.number("m_w", &p.m_w, kPositive, "must be > 0");
-    s.number("J_w", &p.J_w, kPositive, "must be > 0");
-    s.number("a2", &p.a2, kFinite, "must be finite");
-    s.number("c2", &p.c2, kPositive, "must be > 0 (CoM above the axle)");
-    s.number("A2", &p.A2, kPositive, "must be > 0");
-    s.number("B2", &p.B2, kPositive, "must be > 0");
-    s.number("C2", &p.C2, kPositive, "must be > 0");
-    s.number("K", &p.K, kPositive, "must be > 0");
-    s.number("r", &p.r, kPositive, "must be > 0");
-    s.number("L", &p.L, kPositive, "must be > 0");
-    s.number("g", &p.g, kPositive, "must be > 0");
-    s.number("friction_eps", &p.friction_eps, kPositive, "must be > 0");
-    s.number("friction_coulomb", &p.friction_coulomb, kNonNegative, "must be >= 0");
-    s.number("friction_viscous", &p.friction_viscous, kNonNegative, "must be >= 0");
-    s.finish();
-  }
-  {
-    Section s = root.sub("body");
-    SegwayBodyParams& b = c.body;
-    s.number("wheel_diameter_inertia", &b.wheel_diameter_inertia, kPositive, "must be > 0");
-    s.number("hull_depth", &b.hull_depth, kPositive, "must be > 0");
-    s.number("hull_width", &b.hull_width, kPositive, "must be > 0");
-    s.number("hull_bottom", &b.hull_bottom, kNonNegative, "must be >= 0");
-    s.number("hull_top", &b.hull_top, kPositive, "must be > 0");
-    s.number("head_radius", &b.head_radius, kPositive, "must be > 0");
-    s.number("motor_input_limit", &b.motor_input_limit, kPositive, "must be > 0");
-    s.number("wheel_friction", &b.wheel_friction, kNonNegative, "must be >= 0");
-    s.number("fall_pitch", &b.fall_pitch, kPositive, "must be > 0");
-    s.finish();
-    if (b.hull_bottom >= c.model.r) {
-      throw InputError(source, "body.hull_bottom", std::to_string(b.hull_bottom),
-                       "must be below the wheel radius (the hull would touch the ground)");
-    }
-  }
-  {
-    Section s = root.sub("mpc");
-    SegwayMpcParams& m = c.mpc;
-    s.integer(
-        "horizon", &m.horizon, [](int v) { return v >= 2 && v <= 400; }, "must be in [2, 400]");
-    s.number("dt", &m.dt, kPositive, "must be > 0");
-    s.number("input_limit", &m.input_limit, kPositive, "must be > 0");
-    s.array("Q", &m.Q, kNonNegative, "must be >= 0");
-    s.array("Qf", &m.Qf, kNonNegative, "must be >= 0");
-    s.array("R", &m.R, kPositive, "must be > 0 (the QP must stay strictly convex in u)");
-    s.number("Q_rate", &m.Q_rate, kNonNegative, "must be >= 0");
-    s.number("Q_diff", &m.Q_diff, kNonNegative, "must be >= 0");
-    s.array("state_bounds", &m.state_bounds, kPositive, "must be > 0");
-    s.number("box_tightening", &m.box_tightening, kNonNegative, "must be >= 0");
-    s.array("bound_tightening", &m.bound_tightening, kNonNegative, "must be >= 0");
-    s.boolean("shrink_terminal_horizon", &m.shrink_terminal_horizon);
-    s.number("box_penalty_l1", &m.box_penalty_l1, kNonNegative, "must be >= 0 (0 = hard boxes)");
-    s.number("box_penalty_l2", &m.box_penalty_l2, kNonNegative, "must be >= 0");
-    s.integer(
-        "min_terminal_horizon", &m.min_terminal_horizon, [](int v) { return v >= 1; },
-        "must be >= 1");
-    const int backend = s.choice("qp_solver", {"slsqp", "ipopt"});
-    if (backend >= 0) m.backend = backend == 0 ? MpcQpBackend::kSlsqp : MpcQpBackend::kIpopt;
-    s.integer(
-        "sqp_iterations", &m.sqp_iterations, [](int v) { return v >= 1 && v <= 20; },
-        "must be in [1, 20]");
-    s.integer(
-        "fallback_plan_steps", &m.fallback_plan_steps, [](int v) { return v >= 0; },
-        "must be >= 0");
-    {
-      Section q = s.sub("qp");
-      q.integer(
-          "max_iterations", &m.qp.max_iterations, [](int v) { return v >= 1; }, "must be >= 1");
-      q.number("tolerance", &m.qp.tolerance, kPositive, "must be > 0");
-      q.number("max_cpu_time", &m.qp.max_cpu_time, kNonNegative, "must be >= 0 (0 = off)");
-      q.boolean("warm_start", &m.qp.warm_start);
-      q.boolean("mehrotra", &m.qp.mehrotra);
-      q.finish();
-    }
-    {
-      Section q = s.sub("slsqp");
-      q.integer(
-          "max_rounds", &m.slsqp.max_rounds, [](int v) { return v >= 1; }, "must be >= 1");
-      q.integer(
-          "max_evaluations", &m.slsqp.max_evaluations, [](int v) { return v >= 2; },
-          "must be >= 2");
-      q.number("tolerance", &m.slsqp.tolerance, kPositive, "must be > 0");
-      q.number("feasibility", &m.slsqp.feasibility, kPositive, "must be > 0");
-      q.finish();
-    }
-    {
-      Section b = s.sub("balance");
-      std::array<double, 5> q{};
-      for (int i = 0; i < 5; ++i) q[i] = m.balance.Q[i];
-      b.array("Q", &q, kNonNegative, "must be >= 0");
-      for (int i = 0; i < 5; ++i) m.balance.Q[i] = q[i];
-      b.number("R", &m.balance.R, kPositive, "must be > 0");
-      b.finish();
-    }
-    s.finish();
-    if (m.backend == MpcQpBackend::kSlsqp && m.box_penalty_l1 > 0.0 && !(m.box_penalty_l2 > 0.0)) {
-      throw InputError(source, "mpc.box_penalty_l2", std::to_string(m.box_penalty_l2),
-                       "must be > 0 with soft boxes and qp_solver slsqp");
-    }
-    if (m.min_terminal_horizon > m.horizon) {
-      throw InputError(source, "mpc.min_terminal_horizon", std::to_string(m.min_terminal_horizon),
-                       "must not exceed mpc.horizon");
-    }
-  }
+  parseSegwayModel(root.sub("model"), c.model);
+  parseSegwayBody(root.sub("body"), c.body, c.model.r, source);
+  parseSegwayMpc(root.sub("mpc"), c.mpc, source);
   root.finish();
   return c;
 }
@@ -255,22 +265,22 @@ TurtlebotConfig parseTurtlebotConfig(const std::string& yaml_text, const std::st
   {
     Section s = root.sub("platform");
     TurtlebotParams& p = c.platform;
-    s.number("wheel_radius", &p.wheel_radius, kPositive, "must be > 0");
-    s.number("wheel_separation", &p.wheel_separation, kPositive, "must be > 0");
-    s.number("mass", &p.mass, kPositive, "must be > 0");
-    s.number("wheel_mass", &p.wheel_mass, kPositive, "must be > 0");
-    s.number("base_length", &p.base_length, kPositive, "must be > 0");
-    s.number("base_width", &p.base_width, kPositive, "must be > 0");
-    s.number("base_height", &p.base_height, kPositive, "must be > 0");
-    s.number("ground_clearance", &p.ground_clearance, kPositive, "must be > 0");
-    s.number("caster_offset", &p.caster_offset, kPositive, "must be > 0");
-    s.number("caster_gap", &p.caster_gap, kNonNegative, "must be >= 0");
-    s.number("com_offset", &p.com_offset, kFinite, "must be finite");
-    s.number("max_linear_speed", &p.max_linear_speed, kPositive, "must be > 0");
-    s.number("max_angular_speed", &p.max_angular_speed, kPositive, "must be > 0");
+    s.positive("wheel_radius", &p.wheel_radius);
+    s.positive("wheel_separation", &p.wheel_separation);
+    s.positive("mass", &p.mass);
+    s.positive("wheel_mass", &p.wheel_mass);
+    s.positive("base_length", &p.base_length);
+    s.positive("base_width", &p.base_width);
+    s.positive("base_height", &p.base_height);
+    s.positive("ground_clearance", &p.ground_clearance);
+    s.positive("caster_offset", &p.caster_offset);
+    s.nonNegative("caster_gap", &p.caster_gap);
+    s.finite("com_offset", &p.com_offset);
+    s.positive("max_linear_speed", &p.max_linear_speed);
+    s.positive("max_angular_speed", &p.max_angular_speed);
     s.boolean("limit_wheel_rim_speed", &p.limit_wheel_rim_speed);
-    s.number("wheel_max_torque", &p.wheel_max_torque, kPositive, "must be > 0");
-    s.number("wheel_friction", &p.wheel_friction, kNonNegative, "must be >= 0");
+    s.positive("wheel_max_torque", &p.wheel_max_torque);
+    s.nonNegative("wheel_friction", &p.wheel_friction);
     s.finish();
     if (p.mass <= 2.0 * p.wheel_mass) {
       throw InputError(source, "platform.mass", std::to_string(p.mass),
@@ -284,19 +294,19 @@ TurtlebotConfig parseTurtlebotConfig(const std::string& yaml_text, const std::st
   {
     Section s = root.sub("pid");
     TurtlebotPidParams& p = c.pid;
-    s.number("control_period", &p.control_period, kPositive, "must be > 0");
-    s.number("kp_heading", &p.kp_heading, kNonNegative, "must be >= 0");
-    s.number("ki_heading", &p.ki_heading, kNonNegative, "must be >= 0");
-    s.number("kd_heading", &p.kd_heading, kNonNegative, "must be >= 0");
-    s.number("kp_distance", &p.kp_distance, kNonNegative, "must be >= 0");
-    s.number("ki_distance", &p.ki_distance, kNonNegative, "must be >= 0");
-    s.number("kd_distance", &p.kd_distance, kNonNegative, "must be >= 0");
-    s.number("integral_limit", &p.integral_limit, kNonNegative, "must be >= 0");
+    s.positive("control_period", &p.control_period);
+    s.nonNegative("kp_heading", &p.kp_heading);
+    s.nonNegative("ki_heading", &p.ki_heading);
+    s.nonNegative("kd_heading", &p.kd_heading);
+    s.nonNegative("kp_distance", &p.kp_distance);
+    s.nonNegative("ki_distance", &p.ki_distance);
+    s.nonNegative("kd_distance", &p.kd_distance);
+    s.nonNegative("integral_limit", &p.integral_limit);
     s.number(
         "heading_gate", &p.heading_gate, [](double v) { return v > 0.0 && v < M_PI; },
         "must be in (0, pi)");
-    s.number("arrive_tolerance", &p.arrive_tolerance, kPositive, "must be > 0");
-    s.number("target_margin", &p.target_margin, kNonNegative, "must be >= 0");
+    s.positive("arrive_tolerance", &p.arrive_tolerance);
+    s.nonNegative("target_margin", &p.target_margin);
     s.finish();
   }
   root.finish();

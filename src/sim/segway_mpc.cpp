@@ -132,6 +132,38 @@ void SegwayMpc::reset() {
   n_term_ = params_.horizon;
 }
 
+void SegwayMpc::discreteDynamics(int k, M::StateMatrix* Ad, M::InputMatrix* Bd,
+                                 M::State* cd) const {
+  M::StateMatrix A;
+  M::InputMatrix B;
+  M::State c;
+  model_.linearize(lin_x_[k], lin_u_[k], &A, &B, &c);
+  zohDiscretize<kNx, kNu>(A, B, c, params_.dt, Ad, Bd, cd);
+}
+
+void SegwayMpc::addSoftBoxRows(const Box2& box, int b, int sk, int row) {
+  const double inf = SparseQp::kInfinity;
+  SparseQp& qp = qp_;
+  const int xy[2] = {M::kX, M::kY};
+  const double lo[2] = {box.x_min, box.y_min}, hi[2] = {box.x_max, box.y_max};
+  for (int a = 0; a < 2; ++a) {
+    qp.G.add(row + 2 * a, b + xy[a], 1.0);  // X - s <= x_max
+    qp.G.add(row + 2 * a, sk, -1.0);
+    qp.g_lower[row + 2 * a] = -inf;
+    qp.g_upper[row + 2 * a] = hi[a];
+    qp.G.add(row + 2 * a + 1, b + xy[a], 1.0);  // X + s >= x_min
+    qp.G.add(row + 2 * a + 1, sk, 1.0);
+    qp.g_lower[row + 2 * a + 1] = lo[a];
+    qp.g_upper[row + 2 * a + 1] = inf;
+    qp.z_lower[b + xy[a]] = -inf;
+    qp.z_upper[b + xy[a]] = inf;
+  }
+  qp.z_lower[sk] = 0.0;
+  qp.z_upper[sk] = inf;
+  qp.P_lower.add(sk, sk, 2.0 * params_.box_penalty_l2);
+  qp.q[sk] = params_.box_penalty_l1;
+}
+
 void SegwayMpc::buildQp(const M::State& x0, int n_term) {
   const int N = params_.horizon;
   const bool soft = params_.box_penalty_l1 > 0.0 || params_.box_penalty_l2 > 0.0;
@@ -155,11 +187,10 @@ void SegwayMpc::buildQp(const M::State& x0, int n_term) {
 
   // Dynamics x_{k+1} - Ad_k x_k - Bd_k u_k = cd_k, linearized along (lin_x_, lin_u_).
   for (int k = 0; k < N; ++k) {
-    M::StateMatrix A, Ad;
-    M::InputMatrix B, Bd;
-    M::State c, cd;
-    model_.linearize(lin_x_[k], lin_u_[k], &A, &B, &c);
-    zohDiscretize<kNx, kNu>(A, B, c, params_.dt, &Ad, &Bd, &cd);
+    M::StateMatrix Ad;
+    M::InputMatrix Bd;
+    M::State cd;
+    discreteDynamics(k, &Ad, &Bd, &cd);
     for (int i = 0; i < kNx; ++i) {
       const int row = kNx * k + i;
       qp.G.add(row, kNx * (k + 1) + i, 1.0);
@@ -197,28 +228,7 @@ void SegwayMpc::buildQp(const M::State& x0, int n_term) {
     stateBounds(params_, psi_eq, box, inf, &lo, &hi);
     qp.z_lower.segment<kNx>(b) = lo;
     qp.z_upper.segment<kNx>(b) = hi;
-    if (soft) {
-      const int sk = s0 + k - 1;
-      const int row = m_dyn + 4 * (k - 1);
-      const int xy[2] = {M::kX, M::kY};
-      const double lo[2] = {box.x_min, box.y_min}, hi[2] = {box.x_max, box.y_max};
-      for (int a = 0; a < 2; ++a) {
-        qp.G.add(row + 2 * a, b + xy[a], 1.0);  // X - s <= x_max
-        qp.G.add(row + 2 * a, sk, -1.0);
-        qp.g_lower[row + 2 * a] = -inf;
-        qp.g_upper[row + 2 * a] = hi[a];
-        qp.G.add(row + 2 * a + 1, b + xy[a], 1.0);  // X + s >= x_min
-        qp.G.add(row + 2 * a + 1, sk, 1.0);
-        qp.g_lower[row + 2 * a + 1] = lo[a];
-        qp.g_upper[row + 2 * a + 1] = inf;
-        qp.z_lower[b + xy[a]] = -inf;
-        qp.z_upper[b + xy[a]] = inf;
-      }
-      qp.z_lower[sk] = 0.0;
-      qp.z_upper[sk] = inf;
-      qp.P_lower.add(sk, sk, 2.0 * params_.box_penalty_l2);
-      qp.q[sk] = params_.box_penalty_l1;
-    }
+    if (soft) addSoftBoxRows(box, b, s0 + k - 1, m_dyn + 4 * (k - 1));
   }
   qp.z_lower.segment(u0, kNu * N).setConstant(-params_.input_limit);
   qp.z_upper.segment(u0, kNu * N).setConstant(params_.input_limit);
@@ -305,11 +315,10 @@ void SegwayMpc::buildCondensedQp(const M::State& x0, int n_term) {
       Eigen::Matrix<double, kNx, Eigen::Dynamic>::Zero(kNx, n);
   M::State sk = x0;
   for (int k = 0; k < N; ++k) {
-    M::StateMatrix A, Ad;
-    M::InputMatrix B, Bd;
-    M::State c, cd;
-    model_.linearize(lin_x_[k], lin_u_[k], &A, &B, &c);
-    zohDiscretize<kNx, kNu>(A, B, c, params_.dt, &Ad, &Bd, &cd);
+    M::StateMatrix Ad;
+    M::InputMatrix Bd;
+    M::State cd;
+    discreteDynamics(k, &Ad, &Bd, &cd);
     const int cols = kNu * k;
     if (cols > 0) Sk.leftCols(cols) = (Ad * Sk.leftCols(cols)).eval();
     Sk.middleCols<kNu>(cols) = Bd;

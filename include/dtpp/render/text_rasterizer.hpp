@@ -56,6 +56,8 @@ class TextRasterizer {
   };
   struct Ft;
   const Glyph& glyph(char32_t code, int pixel_size);
+  /// Kerning [26.6 fixed point] between the glyph indexed `prev` (0: none) and `g`.
+  long kerning(unsigned prev, const Glyph& g, int pixel_size);
 
   std::string path_;
   std::unique_ptr<Ft> ft_;

@@ -120,6 +120,11 @@ class SegwayMpc {
 
  private:
   SegwayModel::State goalState() const;  ///< x_g: the waypoint, upright (psi = psi_eq).
+  /// Ad_k, Bd_k, cd_k: the model linearized at (lin_x_[k], lin_u_[k]), zero-order hold over dt.
+  void discreteDynamics(int k, SegwayModel::StateMatrix* Ad, SegwayModel::InputMatrix* Bd,
+                        SegwayModel::State* cd) const;
+  /// The soft box rows of stage variable block b (slack column sk, first row `row`).
+  void addSoftBoxRows(const Box2& box, int b, int sk, int row);
   void buildQp(const SegwayModel::State& x0, int n_term);
   void buildCondensedQp(const SegwayModel::State& x0, int n_term);
   bool solveOnce(const SegwayModel::State& x0, int n_term, MpcStepResult* out);
