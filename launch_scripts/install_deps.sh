@@ -26,6 +26,8 @@ packages=(
   ros-std-srvs libstd-srvs-dev python3-std-srvs
   # tests, plots, private network namespaces
   libgtest-dev googletest python3-matplotlib python3-numpy python3-yaml iproute2 util-linux
+  # the code-size check (test/shell/code_size_check.sh): function extents
+  universal-ctags
   # rviz, robot models, bags; the rviz screenshot test (Xvfb, ImageMagick's import)
   rviz ros-robot-state-publisher liburdf-dev python3-rosbag x11-utils xvfb imagemagick
   python3-geometry-msgs python3-nav-msgs python3-tf2-ros python3-visualization-msgs

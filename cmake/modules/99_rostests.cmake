@@ -77,6 +77,7 @@ endforeach()
 #   team_by_hand  the README's hand-typed team in a named namespace (launch_scripts/netns_shell.sh)
 #   downstream    a catkin package using dtpp from the devel and the install space
 #   rosdep_keys   every package.xml key resolves offline on Debian 12 (rosdep/debian-bookworm.yaml)
+#   code_size     no file in src/ over 500 lines, no function in src/ or include/ over 80
 function(dtpp_shell_test name)
   cmake_parse_arguments(ARG "" "" "COMMAND;DEPENDENCIES" ${ARGN})
   set(xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/shell-${name}.xml)
@@ -95,3 +96,4 @@ dtpp_shell_test(downstream
   COMMAND bash ${PROJECT_SOURCE_DIR}/test/downstream/run_downstream_test.sh ${dtpp_workspace}
   DEPENDENCIES ${DTPP_EXPORTED_LIBRARIES} dtpp_policy)
 dtpp_shell_test(rosdep_keys COMMAND bash ${PROJECT_SOURCE_DIR}/launch_scripts/rosdep_check.sh)
+dtpp_shell_test(code_size COMMAND bash ${PROJECT_SOURCE_DIR}/test/shell/code_size_check.sh)
