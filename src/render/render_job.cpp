@@ -109,16 +109,13 @@ Eigen::Vector3d parsePoint(const std::string& text, const std::string& option) {
   return p;
 }
 
-RenderJobResult runRenderJob(const RenderJob& job) {
-  if (job.output.empty()) throw InputError(kCli, "--output", "", "an output path is required");
-  if (job.steps.empty()) throw InputError(kCli, "--step", "", "no step to render");
-  if (job.sheet_columns < 0)
-    throw InputError(kCli, "--columns", std::to_string(job.sheet_columns), "must be >= 0");
-  const Scenario scenario = loadScenario(job.scenario_path);
+namespace {
+
+// The scene states of the job's steps; every step is checked before anything is rendered, so a
+// typo does not leave half the frames.
+std::vector<GridSceneState> jobStates(const RenderJob& job, const Scenario& scenario) {
   std::optional<Trace> trace;
   if (!job.trace_path.empty()) trace = loadTrace(job.trace_path);
-
-  // Check every step before rendering anything, so a typo does not leave half the frames.
   std::vector<int> indices;
   for (Time t : job.steps) {
     if (trace) {
@@ -140,9 +137,12 @@ RenderJobResult runRenderJob(const RenderJob& job) {
   for (int i : indices)
     states.push_back(trace ? sceneStateFromTrace(scenario, *trace, static_cast<size_t>(i))
                            : initialSceneState(scenario));
+  return states;
+}
 
+// The output directory (a range) or the output file's directory must exist or be creatable.
+void checkOutput(const RenderJob& job) {
   namespace fs = std::filesystem;
-  RenderJobResult result;
   if (job.mode == RenderMode::kRange) {
     std::error_code ec;
     fs::create_directories(job.output, ec);
@@ -153,7 +153,29 @@ RenderJobResult runRenderJob(const RenderJob& job) {
     if (!parent.empty() && !fs::is_directory(parent))
       throw InputError(kCli, "--output", job.output, "the directory does not exist");
   }
+}
 
+void writeOutput(const std::string& path, const Image& image) {
+  try {
+    writePng(path, image);
+  } catch (const std::runtime_error& e) {
+    throw InputError(kCli, "--output", path, e.what());
+  }
+}
+
+}  // namespace
+
+RenderJobResult runRenderJob(const RenderJob& job) {
+  if (job.output.empty()) throw InputError(kCli, "--output", "", "an output path is required");
+  if (job.steps.empty()) throw InputError(kCli, "--step", "", "no step to render");
+  if (job.sheet_columns < 0)
+    throw InputError(kCli, "--columns", std::to_string(job.sheet_columns), "must be >= 0");
+  const Scenario scenario = loadScenario(job.scenario_path);
+  const std::vector<GridSceneState> states = jobStates(job, scenario);
+  checkOutput(job);
+
+  namespace fs = std::filesystem;
+  RenderJobResult result;
   OffscreenRenderer renderer(job.render);
   std::vector<Image> frames;
   for (size_t k = 0; k < states.size(); ++k) {
@@ -171,22 +193,13 @@ RenderJobResult runRenderJob(const RenderJob& job) {
       std::snprintf(name, sizeof(name), "step_%04d.png", states[k].t);
       path = (fs::path(job.output) / name).string();
     }
-    try {
-      writePng(path, image);
-    } catch (const std::runtime_error& e) {
-      throw InputError(kCli, "--output", path, e.what());
-    }
+    writeOutput(path, image);
     result.written.push_back(path);
   }
   if (job.mode == RenderMode::kSheet) {
     // Gaps a little darker than the frames' background, so frames stay apart on paper too.
     const Rgba bg = job.style.theme == Theme::kPaper ? rgba8(200, 200, 204) : rgba8(20, 20, 22);
-    const Image sheet = composeContactSheet(frames, job.sheet_columns, job.sheet_gap_px, bg);
-    try {
-      writePng(job.output, sheet);
-    } catch (const std::runtime_error& e) {
-      throw InputError(kCli, "--output", job.output, e.what());
-    }
+    writeOutput(job.output, composeContactSheet(frames, job.sheet_columns, job.sheet_gap_px, bg));
     result.written.push_back(job.output);
   }
   return result;

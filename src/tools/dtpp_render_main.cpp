@@ -45,25 +45,24 @@ void checkRenderSizes(const dtpp::RenderJob& job) {
         "dtpp_render draws at most " + std::to_string(kMaxGridCells) + " cells per frame");
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{
-      "Render rviz-like pictures of a scenario and a dtpp_run trace offscreen (see "
-      "docs/render.md)."};
-  dtpp::RenderJob job;
+// The command line's raw values, turned into a RenderJob once parsed.
+struct CliValues {
   std::string step, range, sheet, view = "oblique", theme = "rviz", focus;
   double yaw = 0, pitch = 0, fov = 0, distance = 0;
   bool no_legend = false, no_labels = false, no_commitments = false, no_next = false;
+  CLI::Option *o_step = nullptr, *o_range = nullptr, *o_sheet = nullptr, *o_yaw = nullptr,
+              *o_pitch = nullptr, *o_fov = nullptr, *o_dist = nullptr, *o_focus = nullptr;
+};
 
+void addOptions(CLI::App& app, dtpp::RenderJob& job, CliValues& v) {
   app.add_option("--scenario", job.scenario_path, "scenario YAML file")->required();
   app.add_option("--trace", job.trace_path,
                  "trace JSONL written by dtpp_run (omit: initial state)");
-  auto* o_step = app.add_option("--step", step, "render one step T (default 0)");
-  auto* o_range = app.add_option("--range", range, "render FIRST:LAST[:STRIDE] as numbered PNGs");
-  auto* o_sheet = app.add_option("--sheet", sheet, "contact sheet of steps T1,T2,...");
-  o_step->excludes(o_range)->excludes(o_sheet);
-  o_range->excludes(o_sheet);
+  v.o_step = app.add_option("--step", v.step, "render one step T (default 0)");
+  v.o_range = app.add_option("--range", v.range, "render FIRST:LAST[:STRIDE] as numbered PNGs");
+  v.o_sheet = app.add_option("--sheet", v.sheet, "contact sheet of steps T1,T2,...");
+  v.o_step->excludes(v.o_range)->excludes(v.o_sheet);
+  v.o_range->excludes(v.o_sheet);
   app.add_option("-o,--output", job.output,
                  "PNG file (--step, --sheet) or directory for step_NNNN.png (--range)")
       ->required();
@@ -71,26 +70,26 @@ int main(int argc, char** argv) {
   app.add_option("--height", job.render.height, "frame height in pixels")->capture_default_str();
   app.add_option("--supersample", job.render.supersample, "anti-aliasing factor 1..4")
       ->capture_default_str();
-  app.add_option("--view", view, "camera: oblique (rviz Orbit) or top (TopDownOrtho)")
+  app.add_option("--view", v.view, "camera: oblique (rviz Orbit) or top (TopDownOrtho)")
       ->check(CLI::IsMember({"oblique", "top"}))
       ->capture_default_str();
-  auto* o_yaw = app.add_option(
-      "--yaw", yaw, "orbit azimuth of the eye from +x, degrees (default -77.3: from the south)");
-  auto* o_pitch =
-      app.add_option("--pitch", pitch, "orbit elevation above the ground, degrees (default 51.6)");
-  auto* o_fov = app.add_option("--fov", fov, "vertical field of view, degrees (default 45)");
-  auto* o_dist = app.add_option("--distance", distance,
-                                "eye distance (oblique) or half view height (top), metres; "
-                                "default: fit the grid");
-  auto* o_focus =
-      app.add_option("--focus", focus, "focal point X,Y[,Z] in metres (default: grid centre)");
-  app.add_option("--theme", theme, "rviz (dark) or paper (white)")->capture_default_str();
+  v.o_yaw = app.add_option(
+      "--yaw", v.yaw, "orbit azimuth of the eye from +x, degrees (default -77.3: from the south)");
+  v.o_pitch = app.add_option("--pitch", v.pitch,
+                             "orbit elevation above the ground, degrees (default 51.6)");
+  v.o_fov = app.add_option("--fov", v.fov, "vertical field of view, degrees (default 45)");
+  v.o_dist = app.add_option("--distance", v.distance,
+                            "eye distance (oblique) or half view height (top), metres; "
+                            "default: fit the grid");
+  v.o_focus =
+      app.add_option("--focus", v.focus, "focal point X,Y[,Z] in metres (default: grid centre)");
+  app.add_option("--theme", v.theme, "rviz (dark) or paper (white)")->capture_default_str();
   app.add_option("--title", job.style.title, "title text (default: t = <step>)");
-  app.add_flag("--no-legend", no_legend, "omit the legend");
-  app.add_flag("--no-labels", no_labels, "omit robot ids and goal times");
+  app.add_flag("--no-legend", v.no_legend, "omit the legend");
+  app.add_flag("--no-labels", v.no_labels, "omit robot ids and goal times");
   app.add_flag("--belief-labels", job.style.belief_labels, "print P(blocked) on uncertain cells");
-  app.add_flag("--no-commitments", no_commitments, "omit commitment lines");
-  app.add_flag("--no-next-cells", no_next, "omit planned next cells");
+  app.add_flag("--no-commitments", v.no_commitments, "omit commitment lines");
+  app.add_flag("--no-next-cells", v.no_next, "omit planned next cells");
   app.add_option("--columns", job.sheet_columns, "contact sheet columns (0: automatic)")
       ->capture_default_str();
   app.add_option("--text-scale", job.render.text_scale, "multiplies all text sizes")
@@ -98,35 +97,50 @@ int main(int argc, char** argv) {
   app.add_option("--font", job.render.font_path, "TrueType font")->capture_default_str();
   app.add_option("--bold-font", job.render.bold_font_path, "TrueType font for titles")
       ->capture_default_str();
+}
+
+void fillJob(const CliValues& v, dtpp::RenderJob& job) {
+  job.style.theme = dtpp::parseTheme(v.theme, "command line", "--theme");
+  job.style.legend = job.render.legend = !v.no_legend;
+  job.style.robot_labels = job.style.goal_labels = !v.no_labels;
+  job.style.commitments = !v.no_commitments;
+  job.style.next_cells = !v.no_next;
+  job.camera.mode = v.view == "top" ? dtpp::CameraMode::kTopDown : dtpp::CameraMode::kOrbit;
+  if (*v.o_yaw) job.camera.yaw_deg = v.yaw;
+  if (*v.o_pitch) job.camera.pitch_deg = v.pitch;
+  if (*v.o_fov) job.camera.fov_deg = v.fov;
+  if (*v.o_dist) job.camera.distance = v.distance;
+  if (*v.o_focus) job.camera.focal_point = dtpp::parsePoint(v.focus, "--focus");
+  if (*v.o_range) {
+    job.mode = dtpp::RenderMode::kRange;
+    job.steps = dtpp::parseStepRange(v.range, "--range");
+  } else if (*v.o_sheet) {
+    job.mode = dtpp::RenderMode::kSheet;
+    job.steps = dtpp::parseStepList(v.sheet, "--sheet");
+  } else {
+    job.mode = dtpp::RenderMode::kSingle;
+    const std::vector<dtpp::Time> steps =
+        v.step.empty() ? std::vector<dtpp::Time>{0} : dtpp::parseStepList(v.step, "--step");
+    if (steps.size() != 1)
+      throw dtpp::InputError("command line", "--step", v.step, "expected one step (use --sheet)");
+    job.steps = steps;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "Render rviz-like pictures of a scenario and a dtpp_run trace offscreen (see "
+      "docs/render.md)."};
+  dtpp::RenderJob job;
+  CliValues v;
+  addOptions(app, job, v);
   if (const auto status = dtpp::tool::parseCommandLine(app, argc, argv, "dtpp_render"))
     return *status;
 
   return dtpp::tool::runGuarded("dtpp_render", [&] {
-    job.style.theme = dtpp::parseTheme(theme, "command line", "--theme");
-    job.style.legend = job.render.legend = !no_legend;
-    job.style.robot_labels = job.style.goal_labels = !no_labels;
-    job.style.commitments = !no_commitments;
-    job.style.next_cells = !no_next;
-    job.camera.mode = view == "top" ? dtpp::CameraMode::kTopDown : dtpp::CameraMode::kOrbit;
-    if (*o_yaw) job.camera.yaw_deg = yaw;
-    if (*o_pitch) job.camera.pitch_deg = pitch;
-    if (*o_fov) job.camera.fov_deg = fov;
-    if (*o_dist) job.camera.distance = distance;
-    if (*o_focus) job.camera.focal_point = dtpp::parsePoint(focus, "--focus");
-    if (*o_range) {
-      job.mode = dtpp::RenderMode::kRange;
-      job.steps = dtpp::parseStepRange(range, "--range");
-    } else if (*o_sheet) {
-      job.mode = dtpp::RenderMode::kSheet;
-      job.steps = dtpp::parseStepList(sheet, "--sheet");
-    } else {
-      job.mode = dtpp::RenderMode::kSingle;
-      const std::vector<dtpp::Time> steps =
-          step.empty() ? std::vector<dtpp::Time>{0} : dtpp::parseStepList(step, "--step");
-      if (steps.size() != 1)
-        throw dtpp::InputError("command line", "--step", step, "expected one step (use --sheet)");
-      job.steps = steps;
-    }
+    fillJob(v, job);
     checkRenderSizes(job);
     const dtpp::RenderJobResult result = dtpp::runRenderJob(job);
     for (const std::string& path : result.written) std::cout << path << "\n";
