@@ -185,6 +185,25 @@ QpStatus statusOf(nlopt_result r) {
   }
 }
 
+// The solution, its objective and the rows active within `active_margin` (the next warm set).
+void fillSolution(const CondensedQp& qp, const Screening& sc, double active_margin,
+                  const std::set<int>& W, const Eigen::VectorXd& u, const Eigen::VectorXd& x,
+                  const std::vector<double>& slack, SlsqpResult* out) {
+  out->u = u;
+  out->x = x;
+  out->slack = slack;
+  out->objective = 0.5 * u.dot(qp.H * u) + qp.f.dot(u);
+  for (size_t g = 0; g < qp.groups.size(); ++g)
+    out->objective += qp.groups[g].l1 * slack[g] + qp.groups[g].l2 * slack[g] * slack[g];
+  for (int r : W) {
+    const int g = sc.group(r);
+    const double t = g >= 0 ? slack[g] : 0.0;
+    const double val = sc.rowValue(r, u, x);
+    if (val - (sc.lower(r) - t) < active_margin || (sc.upper(r) + t) - val < active_margin)
+      out->working_set.push_back(r);
+  }
+}
+
 }  // namespace
 
 SlsqpResult SlsqpQpSolver::solve(const CondensedQp& qp, const Eigen::VectorXd& u_start,
@@ -255,20 +274,7 @@ SlsqpResult SlsqpQpSolver::solve(const CondensedQp& qp, const Eigen::VectorXd& u
   }
   out.rounds = std::min(out.rounds, settings_.max_rounds);
 
-  out.u = u;
-  out.x = x;
-  out.slack = slack;
-  out.objective = 0.5 * u.dot(qp.H * u) + qp.f.dot(u);
-  for (size_t g = 0; g < qp.groups.size(); ++g)
-    out.objective += qp.groups[g].l1 * slack[g] + qp.groups[g].l2 * slack[g] * slack[g];
-  for (int r : W) {
-    const int g = sc.group(r);
-    const double t = g >= 0 ? slack[g] : 0.0;
-    const double val = sc.rowValue(r, u, x);
-    if (val - (sc.lower(r) - t) < settings_.active_margin ||
-        (sc.upper(r) + t) - val < settings_.active_margin)
-      out.working_set.push_back(r);
-  }
+  fillSolution(qp, sc, settings_.active_margin, W, u, x, slack, &out);
   return out;
 }
 
