@@ -22,24 +22,25 @@ void JointSearch::reset(long& steps, long budget) {
   for (int i = 0; i < n_; ++i) node_[i] = 0;  // every root is node 0 of its tree
 }
 
-bool JointSearch::maximize(double incumbent, long& steps, long budget) {
-  reset(steps, budget);
-  lexicographic_ = false;
-  best_ = incumbent;
+bool JointSearch::search() {
   double rest = 0.0;
   for (const RobotTree* t : trees_) rest += t->bound[0];
   expand(0, 0, 0.0, rest);
   return !aborted_;
 }
 
+bool JointSearch::maximize(double incumbent, long& steps, long budget) {
+  reset(steps, budget);
+  lexicographic_ = false;
+  best_ = incumbent;
+  return search();
+}
+
 bool JointSearch::firstAtLeast(double threshold, long& steps, long budget) {
   reset(steps, budget);
   lexicographic_ = true;
   threshold_ = threshold;
-  double rest = 0.0;
-  for (const RobotTree* t : trees_) rest += t->bound[0];
-  expand(0, 0, 0.0, rest);
-  return !aborted_;
+  return search();
 }
 
 // Level (k, j): robots < j have chosen their step-k actions, g holds their rewards, and rest is

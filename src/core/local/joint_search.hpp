@@ -32,6 +32,8 @@ class JointSearch {
  private:
   void expand(int k, int j, double g, double rest);
   void reset(long& steps, long budget);
+  // Expands from every robot's root; false when the budget ran out.
+  bool search();
 
   std::vector<const RobotTree*> trees_;
   int n_, lookahead_, num_actions_;

@@ -65,6 +65,91 @@ void validate(const Momdp& m, const std::vector<LocalRobot>& robots, const Belie
   }
 }
 
+// Tie-breaking order: the robots' indices sorted by id.
+std::vector<int> idOrder(const std::vector<LocalRobot>& robots) {
+  std::vector<int> sorted(robots.size());
+  std::iota(sorted.begin(), sorted.end(), 0);
+  std::sort(sorted.begin(), sorted.end(),
+            [&](int l, int r) { return robots[l].id < robots[r].id; });
+  return sorted;
+}
+
+// The plan (step-major, in id order) back in the caller's robot order.
+void setPlan(const std::vector<ActionId>& plan, const std::vector<int>& sorted, int horizon,
+             LocalResolutionResult& result) {
+  const int n = static_cast<int>(sorted.size());
+  result.plan.assign(horizon, std::vector<ActionId>(n));
+  for (int k = 0; k < horizon; ++k)
+    for (int r = 0; r < n; ++r) result.plan[k][sorted[r]] = plan[static_cast<size_t>(k) * n + r];
+  result.actions = result.plan[0];
+}
+
+// What the first-step recourse pass needs from resolve().
+struct RecourseContext {
+  const detail::LocalSpace& space;
+  const std::vector<int>& terminal_depth;
+  const std::vector<std::function<double(int)>>& terminal;
+  int horizon;
+  ActionId idle;
+  double constant;
+};
+
+// Replaces the open-loop plan by the first-step recourse plan when that is at least as good
+// (up to the tie tolerance) and never below all-IDLE.
+void applyRecourse(const RecourseContext& c, const LocalResolutionOptions& options,
+                   const std::vector<detail::RobotTree>& trees,
+                   const std::vector<const detail::RobotTree*>& tree_ptrs,
+                   const detail::OpenLoopSolution& open, long& steps, std::vector<ActionId>& plan,
+                   double& value, LocalResolutionResult& result) {
+  const int n = static_cast<int>(trees.size());
+  // Recourse only changes anything when some first action has more than one outcome.
+  bool branching = false;
+  for (const auto& t : trees)
+    for (ActionId a = 0; a < t.num_actions; ++a)
+      branching = branching || t.dist_begin[t.child[a] + 1] - t.dist_begin[t.child[a]] > 1;
+  if (!branching) return;
+  {
+    // Sub-trees rooted at step-0 successors, one step shorter (std::map keeps references).
+    std::map<std::pair<int, int>, detail::RobotTree> subtrees;
+    auto subtree = [&](int r, int x) -> const detail::RobotTree& {
+      auto it = subtrees.find({r, x});
+      if (it == subtrees.end()) {
+        const int depth = c.terminal_depth[r] >= 1 ? c.terminal_depth[r] - 1 : -1;
+        it =
+            subtrees
+                .emplace(std::make_pair(r, x), detail::buildRobotTree(c.space, x, c.horizon - 1,
+                                                                      depth, c.terminal[r], c.idle))
+                .first;
+        result.stats.robot_tree_nodes += it->second.numNodes();
+      }
+      return it->second;
+    };
+    detail::RecourseSettings rs;
+    rs.tie_tolerance = options.tie_tolerance;
+    rs.fallback_passes = options.fallback_passes;
+    rs.constant = c.constant;
+    const detail::RecourseSolution rec = detail::solveFirstStepRecourse(
+        tree_ptrs, c.horizon, subtree, open.value, rs, steps, options.node_budget);
+    result.stats.recourse_outcomes = rec.outcomes;
+    // Accepted when it is as good as the open-loop optimum up to the tie tolerance and never
+    // below all-IDLE (exactly), so that the guarantees of the open-loop result carry over.
+    const double tol = options.tie_tolerance * std::max(1.0, std::abs(open.value + c.constant));
+    if (rec.valid && rec.value >= open.value - tol && rec.value >= open.idle_value) {
+      for (int r = 0; r < n; ++r) {
+        plan[r] = rec.first[r];
+        for (int k = 1; k < c.horizon; ++k)
+          plan[static_cast<size_t>(k) * n + r] =
+              rec.continuation.empty() ? c.idle
+                                       : rec.continuation[static_cast<size_t>(k - 1) * n + r];
+      }
+      value = rec.value;
+      result.stats.used_recourse = true;
+      result.stats.used_fallback_plan = false;
+    }
+    if (!rec.complete) result.status = LocalResolutionStatus::kBudgetExhausted;
+  }
+}
+
 }  // namespace
 
 LocalResolver::LocalResolver(const Momdp& m) : model_(m), adjacency_(m) {
@@ -84,11 +169,7 @@ LocalResolutionResult LocalResolver::resolve(const std::vector<LocalRobot>& robo
   const int n = static_cast<int>(robots.size());
   const int horizon = options.lookahead;
 
-  // Tie-breaking order: robots sorted by id.
-  std::vector<int> sorted(n);
-  std::iota(sorted.begin(), sorted.end(), 0);
-  std::sort(sorted.begin(), sorted.end(),
-            [&](int l, int r) { return robots[l].id < robots[r].id; });
+  const std::vector<int> sorted = idOrder(robots);
   std::vector<StateId> starts;
   for (int i : sorted) starts.push_back(robots[i].state);
 
@@ -149,59 +230,16 @@ LocalResolutionResult LocalResolver::resolve(const std::vector<LocalRobot>& robo
   std::vector<ActionId> plan = open.plan;
   double value = open.value;
 
-  // Recourse only changes anything when some first action has more than one outcome.
-  bool branching = false;
-  for (const auto& t : trees)
-    for (ActionId a = 0; a < t.num_actions; ++a)
-      branching = branching || t.dist_begin[t.child[a] + 1] - t.dist_begin[t.child[a]] > 1;
-  if (options.first_step_recourse && branching && horizon >= 2 && open.optimal) {
-    // Sub-trees rooted at step-0 successors, one step shorter (std::map keeps references).
-    std::map<std::pair<int, int>, detail::RobotTree> subtrees;
-    auto subtree = [&](int r, int x) -> const detail::RobotTree& {
-      auto it = subtrees.find({r, x});
-      if (it == subtrees.end()) {
-        const int depth = terminal_depth[r] >= 1 ? terminal_depth[r] - 1 : -1;
-        it = subtrees
-                 .emplace(std::make_pair(r, x),
-                          detail::buildRobotTree(space, x, horizon - 1, depth, terminal[r],
-                                                 model_.idleAction()))
-                 .first;
-        result.stats.robot_tree_nodes += it->second.numNodes();
-      }
-      return it->second;
-    };
-    detail::RecourseSettings rs;
-    rs.tie_tolerance = options.tie_tolerance;
-    rs.fallback_passes = options.fallback_passes;
-    rs.constant = constant;
-    const detail::RecourseSolution rec = detail::solveFirstStepRecourse(
-        tree_ptrs, horizon, subtree, open.value, rs, steps, options.node_budget);
-    result.stats.recourse_outcomes = rec.outcomes;
-    // Accepted when it is as good as the open-loop optimum up to the tie tolerance and never
-    // below all-IDLE (exactly), so that the guarantees of the open-loop result carry over.
-    const double tol = options.tie_tolerance * std::max(1.0, std::abs(open.value + constant));
-    if (rec.valid && rec.value >= open.value - tol && rec.value >= open.idle_value) {
-      for (int r = 0; r < n; ++r) {
-        plan[r] = rec.first[r];
-        for (int k = 1; k < horizon; ++k)
-          plan[static_cast<size_t>(k) * n + r] =
-              rec.continuation.empty() ? model_.idleAction()
-                                       : rec.continuation[static_cast<size_t>(k - 1) * n + r];
-      }
-      value = rec.value;
-      result.stats.used_recourse = true;
-      result.stats.used_fallback_plan = false;
-    }
-    if (!rec.complete) result.status = LocalResolutionStatus::kBudgetExhausted;
+  if (options.first_step_recourse && horizon >= 2 && open.optimal) {
+    const RecourseContext ctx{space,   terminal_depth,      terminal,
+                              horizon, model_.idleAction(), constant};
+    applyRecourse(ctx, options, trees, tree_ptrs, open, steps, plan, value, result);
   }
   result.stats.search_steps = steps;
 
   result.value = value + constant;
   result.idle_value = open.idle_value + constant;
-  result.plan.assign(horizon, std::vector<ActionId>(n));
-  for (int k = 0; k < horizon; ++k)
-    for (int r = 0; r < n; ++r) result.plan[k][sorted[r]] = plan[static_cast<size_t>(k) * n + r];
-  result.actions = result.plan[0];
+  setPlan(plan, sorted, horizon, result);
   return result;
 }
 

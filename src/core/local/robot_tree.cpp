@@ -23,6 +23,31 @@ void appendKey(std::string& key, int state, double p) {
   key.append(buf, sizeof(buf));
 }
 
+// Appends a node: its belief over states (sorted) and its state bitset.
+void addNode(RobotTree& t, const std::vector<int>& states, const std::vector<double>& probs) {
+  for (size_t k = 0; k < states.size(); ++k) {
+    t.dist_state.push_back(states[k]);
+    t.dist_prob.push_back(probs[k]);
+  }
+  t.dist_begin.push_back(static_cast<int>(t.dist_state.size()));
+  t.bits.resize(t.bits.size() + t.words, 0);
+  uint64_t* b = &t.bits[t.bits.size() - t.words];
+  for (int s : states) b[s >> 6] |= uint64_t{1} << (s & 63);
+}
+
+// Bounds backwards; nodes of a deeper level have larger ids, so a reverse sweep works.
+void computeBounds(RobotTree& t) {
+  const int na = t.num_actions;
+  t.bound.assign(t.numNodes(), 0.0);
+  t.order.resize(static_cast<size_t>(t.numInner()) * na);
+  for (int n = t.numInner() - 1; n >= 0; --n) {
+    ActionId* ord = &t.order[static_cast<size_t>(n) * na];
+    std::iota(ord, ord + na, 0);
+    std::stable_sort(ord, ord + na, [&](ActionId l, ActionId r) { return t.q(n, l) > t.q(n, r); });
+    t.bound[n] = t.q(n, ord[0]);
+  }
+}
+
 }  // namespace
 
 RobotTree buildRobotTree(const LocalSpace& sp, int start, int lookahead, int terminal_depth,
@@ -34,19 +59,8 @@ RobotTree buildRobotTree(const LocalSpace& sp, int start, int lookahead, int ter
   t.lookahead = lookahead;
   t.idle = idle;
 
-  auto addNode = [&](const std::vector<int>& states, const std::vector<double>& probs) {
-    for (size_t k = 0; k < states.size(); ++k) {
-      t.dist_state.push_back(states[k]);
-      t.dist_prob.push_back(probs[k]);
-    }
-    t.dist_begin.push_back(static_cast<int>(t.dist_state.size()));
-    t.bits.resize(t.bits.size() + t.words, 0);
-    uint64_t* b = &t.bits[t.bits.size() - t.words];
-    for (int s : states) b[s >> 6] |= uint64_t{1} << (s & 63);
-  };
-
   t.dist_begin.push_back(0);
-  addNode({start}, {1.0});
+  addNode(t, {start}, {1.0});
   t.level_begin = {0, 1};
   t.root_terminal = terminal_depth == 0 ? terminal(start) : 0.0;
 
@@ -91,7 +105,7 @@ RobotTree buildRobotTree(const LocalSpace& sp, int start, int lookahead, int ter
         }
         touched.clear();
         auto [it, inserted] = level.emplace(key, t.numNodes());
-        if (inserted) addNode(states, probs);
+        if (inserted) addNode(t, states, probs);
         const int c = it->second;
         double r = -cost;
         if (scored) {
@@ -108,15 +122,7 @@ RobotTree buildRobotTree(const LocalSpace& sp, int start, int lookahead, int ter
   }
   t.move_begin.push_back(static_cast<int>(t.moves.size()));
 
-  // Bounds backwards; nodes of a deeper level have larger ids, so a reverse sweep works.
-  t.bound.assign(t.numNodes(), 0.0);
-  t.order.resize(static_cast<size_t>(t.numInner()) * na);
-  for (int n = t.numInner() - 1; n >= 0; --n) {
-    ActionId* ord = &t.order[static_cast<size_t>(n) * na];
-    std::iota(ord, ord + na, 0);
-    std::stable_sort(ord, ord + na, [&](ActionId l, ActionId r) { return t.q(n, l) > t.q(n, r); });
-    t.bound[n] = t.q(n, ord[0]);
-  }
+  computeBounds(t);
   return t;
 }
 
