@@ -35,13 +35,15 @@ endif()
 
 # rviz markers of grid scenes (planner_node, the simulators, trace_player, snapshot_node).
 dtpp_ros_library(NAME dtpp_ros_markers FILES scene_markers DEPS dtpp_scene dtpp_loop)
+# Grid <-> ROS message conversions in the scenario's map frame (every node).
+dtpp_ros_library(NAME dtpp_ros_conversions FILES conversions DEPS dtpp_model)
 # ~wait_for_subscribers: the start handshake of planner_node and the kinematic simulator.
 dtpp_ros_library(NAME dtpp_ros_handshake FILES subscriber_handshake)
 dtpp_ros_library(NAME dtpp_ros_planner
                  FILES planner_node planner_params planner_watchdog robot_claim ros_robot_link
-                 DEPS dtpp_runtime dtpp_ros_markers dtpp_ros_handshake)
+                 DEPS dtpp_runtime dtpp_ros_markers dtpp_ros_handshake dtpp_ros_conversions)
 dtpp_ros_library(NAME dtpp_ros_kinematic FILES kinematic_simulator_node
-                 DEPS dtpp_runtime dtpp_ros_markers dtpp_ros_handshake)
+                 DEPS dtpp_runtime dtpp_ros_markers dtpp_ros_handshake dtpp_ros_conversions)
 dtpp_ros_node(NAME planner_node MAIN src/nodes/planner_main.cpp LIBS dtpp_ros_planner)
 dtpp_ros_node(NAME kinematic_simulator_node MAIN src/nodes/kinematic_simulator_main.cpp
               LIBS dtpp_ros_kinematic)

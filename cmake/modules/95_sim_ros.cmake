@@ -7,7 +7,7 @@ if(NOT TARGET dtpp_ros OR NOT TARGET dtpp_sim)
 endif()
 
 dtpp_ros_library(NAME dtpp_ros_physics FILES physics_simulator_node physics_bridge
-                 DEPS dtpp_runtime dtpp_sim)
+                 DEPS dtpp_runtime dtpp_sim dtpp_ros_conversions)
 dtpp_ros_node(NAME simulator_node MAIN src/nodes/simulator_main.cpp LIBS dtpp_ros_physics)
 
 if(CATKIN_ENABLE_TESTING)
@@ -17,4 +17,4 @@ if(CATKIN_ENABLE_TESTING)
 endif()
 
 # ROS-free tests of the layer between the scenario and the physics (PhysicsBridge).
-dtpp_gtests(DIR test/sim_ros LIBS dtpp_ros_physics)
+dtpp_gtests(DIR test/sim_ros LIBS dtpp_ros_physics dtpp_ros_markers)

@@ -111,7 +111,29 @@ Eigen::Vector3d cellCenter(const Cell& c, double cell_size, double z) {
   return {(c.x + 0.5) * cell_size, (c.y + 0.5) * cell_size, z};
 }
 
+namespace {
+// Moves every marker, the ground grid and the focus box by `d`.
+void translateScene(Scene& scene, const Eigen::Vector3d& d) {
+  for (SceneMarker& m : scene.markers) m.position += d;
+  scene.grid.center += d;
+  if (scene.focus) scene.focus->translate(d);
+}
+Scene buildGridSceneAtZero(const GridSceneState& st, const SceneStyle& style);
+}  // namespace
+
 Scene buildGridScene(const GridSceneState& st, const SceneStyle& style) {
+  if (st.origin.isZero()) return buildGridSceneAtZero(st, style);
+  // Built with cell [0, 0] at the map origin (robots moved there too), then placed at st.origin.
+  GridSceneState local = st;
+  for (RobotView& rb : local.robots) rb.position -= st.origin;
+  local.origin.setZero();
+  Scene scene = buildGridSceneAtZero(local, style);
+  translateScene(scene, Eigen::Vector3d(st.origin.x(), st.origin.y(), 0.0));
+  return scene;
+}
+
+namespace {
+Scene buildGridSceneAtZero(const GridSceneState& st, const SceneStyle& style) {
   const GridWorld& w = st.world;
   const double cs = st.cell_size;
   if (static_cast<int>(st.belief.size()) != w.numUncertain())
@@ -294,12 +316,13 @@ Scene buildGridScene(const GridSceneState& st, const SceneStyle& style) {
   }
   return scene;
 }
+}  // namespace
 
 CameraParams defaultGridCamera(const GridSceneState& state, CameraMode mode) {
   CameraParams c;
   c.mode = mode;
-  c.focal_point = {0.5 * state.world.width() * state.cell_size,
-                   0.5 * state.world.height() * state.cell_size, 0.0};
+  c.focal_point = {state.origin.x() + 0.5 * state.world.width() * state.cell_size,
+                   state.origin.y() + 0.5 * state.world.height() * state.cell_size, 0.0};
   c.auto_fit = true;
   return c;
 }

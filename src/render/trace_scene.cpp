@@ -71,6 +71,7 @@ GridSceneState sceneStateFromTrace(const Scenario& scenario, const Trace& trace,
   GridSceneState st;
   st.world = w;
   st.cell_size = scenario.cell_size;
+  st.origin = {scenario.frame.origin_x, scenario.frame.origin_y};
   st.t = rec.t;
   st.name = scenario.name;
 
@@ -91,7 +92,7 @@ GridSceneState sceneStateFromTrace(const Scenario& scenario, const Trace& trace,
     RobotView rv;
     rv.id = tr.id;
     rv.kind = parseRobotKind(spec->kind, scenario.source_file, "agents.kind");
-    rv.position = cellCenter(tr.cell, scenario.cell_size).head<2>();
+    rv.position = cellCenter(tr.cell, scenario.cell_size).head<2>() + st.origin;
     rv.commitment = tr.commitment;
     rv.color_index = static_cast<int>(spec - scenario.agents.data());
     checkedAction(trace, rec, i);
@@ -139,6 +140,7 @@ GridSceneState initialSceneState(const Scenario& scenario) {
   GridSceneState st;
   st.world = scenario.world;
   st.cell_size = scenario.cell_size;
+  st.origin = {scenario.frame.origin_x, scenario.frame.origin_y};
   st.t = 0;
   st.name = scenario.name;
   for (int i = 0; i < scenario.world.numUncertain(); ++i)
@@ -148,7 +150,7 @@ GridSceneState initialSceneState(const Scenario& scenario) {
     rv.id = a.id;
     rv.color_index = static_cast<int>(&a - scenario.agents.data());
     rv.kind = parseRobotKind(a.kind, scenario.source_file, "agents.kind");
-    rv.position = cellCenter(a.start, scenario.cell_size).head<2>();
+    rv.position = cellCenter(a.start, scenario.cell_size).head<2>() + st.origin;
     st.robots.push_back(rv);
   }
   for (const TaskSpec& t : scenario.tasks)

@@ -14,6 +14,7 @@ namespace dtpp {
 KinematicSimulatorNode::KinematicSimulatorNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   const ParamLoader p(pnh);
   scenario_ = loadScenario(p.requiredString("scenario"));
+  ros_conv::requireAxisAligned(scenario_.frame, scenario_.source_file);
   const int seed = p.get<int>("seed", 1);
   step_timeout_ = p.getInRange("step_timeout", 0.0, 0.0, 3600.0);
   step_duration_ = p.getInRange("step_duration", 1.0, 1e-3, 3600.0);
@@ -36,7 +37,7 @@ KinematicSimulatorNode::KinematicSimulatorNode(ros::NodeHandle& nh, ros::NodeHan
   }
   static_tf_.sendTransform(map_to_odom);
   grid_pub_ = nh.advertise<nav_msgs::OccupancyGrid>(ros_names::kGridTopic, 1, true);
-  grid_pub_.publish(ros_conv::occupancyGrid(scenario_.world, scenario_.cell_size));
+  grid_pub_.publish(ros_conv::occupancyGrid(scenario_.world, scenario_.frame));
   pose_timer_ = nh.createTimer(ros::Duration(0.1), &KinematicSimulatorNode::publishPoses, this);
   truth_markers_ = p.get<bool>("truth_markers", false);
   if (truth_markers_) {
@@ -126,7 +127,7 @@ void KinematicSimulatorNode::publishTruth() {
 void KinematicSimulatorNode::publishPoses(const ros::TimerEvent&) {
   const ros::Time now = ros::Time::now();
   for (const auto& [id, cell] : world_->cells()) {
-    const geometry_msgs::Point p = ros_conv::cellCentre(cell, scenario_.cell_size);
+    const geometry_msgs::Point p = ros_conv::cellCentre(cell, scenario_.frame);
     nav_msgs::Odometry odom;
     odom.header.stamp = now;
     odom.header.frame_id = ros_names::odomFrame(frame_prefix_, id);

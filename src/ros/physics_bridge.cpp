@@ -7,12 +7,13 @@ namespace dtpp {
 
 namespace {
 
-GridDescription gridOf(const Scenario& s, double cell_size) {
+GridDescription gridOf(const Scenario& s, const GridFrame& frame) {
   const GridWorld& w = s.world;
   GridDescription g;
   g.width = w.width();
   g.height = w.height();
-  g.cell_size = cell_size;
+  g.cell_size = frame.cell_size;
+  g.origin = frame.origin;
   for (int y = 0; y < w.height(); ++y)
     for (int x = 0; x < w.width(); ++x)
       if (w.kind({x, y}) == CellKind::kObstacle) g.obstacles.push_back({x, y});
@@ -54,7 +55,7 @@ const char* physicsContactKindName(PhysicsContactKind k) {
 }
 
 PhysicsBridge::PhysicsBridge(const Scenario& scenario, const PhysicsBridgeOptions& options)
-    : cell_size_(options.cell_size) {
+    : cell_size_(options.cell_size), origin_(scenario.frame.origin_x, scenario.frame.origin_y) {
   const SegwayConfig segway =
       options.segway_config.empty() ? SegwayConfig{} : loadSegwayConfig(options.segway_config);
   const TurtlebotConfig turtlebot = options.turtlebot_config.empty()
@@ -63,7 +64,8 @@ PhysicsBridge::PhysicsBridge(const Scenario& scenario, const PhysicsBridgeOption
   PhysicsWorldParams params;
   params.dt = options.dt;
   params.quick_step = options.quick_step;
-  world_ = std::make_unique<PhysicsWorld>(gridOf(scenario, cell_size_), params, segway, turtlebot);
+  world_ = std::make_unique<PhysicsWorld>(gridOf(scenario, GridFrame{cell_size_, origin_}), params,
+                                          segway, turtlebot);
   for (const AgentSpec& a : scenario.agents) {
     const RobotKind kind = a.kind == "turtlebot" ? RobotKind::kTurtlebot : RobotKind::kSegway;
     world_->addRobot(kind, a.id, a.start, options.initial_yaw);
@@ -73,8 +75,8 @@ PhysicsBridge::PhysicsBridge(const Scenario& scenario, const PhysicsBridgeOption
 PhysicsBridge::~PhysicsBridge() = default;
 
 void PhysicsBridge::commandMove(AgentId id, const Cell& from, const Cell& to, long sequence) {
-  world_->setCommand(
-      id, RobotCommand::forMove(from, to, cellCentre(to, cell_size_), cell_size_, sequence));
+  const GridFrame frame{cell_size_, origin_};
+  world_->setCommand(id, RobotCommand::forMove(from, to, frame.centre(to), frame, sequence));
 }
 
 void PhysicsBridge::setUncertainBlocked(const Cell& cell, bool blocked) {

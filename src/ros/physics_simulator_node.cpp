@@ -120,6 +120,7 @@ struct PhysicsSimulatorNode::Impl {
   Impl(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     const ParamLoader p(pnh);
     scenario = loadScenario(p.requiredString("scenario"));
+    ros_conv::requireAxisAligned(scenario.frame, scenario.source_file);
     const int seed = p.get<int>("seed", 1);
     cell_size = p.getInRange("cell_size", scenario.cell_size, 1e-3, 1e3);
     PhysicsBridgeOptions pw;
@@ -168,7 +169,9 @@ struct PhysicsSimulatorNode::Impl {
     contact_pub = nh.advertise<dtpp::Contact>(ros_names::kContactsTopic, 1000);
     summary_pub = nh.advertise<dtpp::ContactSummary>(ros_names::kContactSummaryTopic, 10, true);
     grid_pub = nh.advertise<nav_msgs::OccupancyGrid>(ros_names::kGridTopic, 1, true);
-    grid_pub.publish(ros_conv::occupancyGrid(scenario.world, cell_size));
+    MapFrame grid_frame = scenario.frame;  // ~cell_size may differ from the scenario's
+    grid_frame.resolution = cell_size;
+    grid_pub.publish(ros_conv::occupancyGrid(scenario.world, grid_frame));
     ROS_INFO("simulator_node: %s, %zu robots, cell %.3f m, physics dt %.4f s, %s",
              scenario.name.c_str(), robots.size(), cell_size, pw.dt,
              sim_time ? (pause_while_planning ? "sim time, clock held while planning"

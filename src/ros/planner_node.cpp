@@ -160,7 +160,8 @@ struct PlannerNode::Impl {
     cfg.limits.num_observations = 1 << scenario.world.numUncertain();
     cfg.loss.seed = static_cast<std::uint64_t>(robot_id) * 7919 + params.loop.seed;
     transport = std::make_unique<LcmTransport>(cfg, params.lcm);
-    link = std::make_unique<RosRobotLink>(nh, robot_id, scenario.cell_size);
+    ros_conv::requireAxisAligned(scenario.frame, scenario.source_file);
+    link = std::make_unique<RosRobotLink>(nh, robot_id, scenario.frame);
     watchdog = std::make_unique<PlannerWatchdog>(
         PlannerWatchdog::Probes{
             "planner " + std::to_string(robot_id) + " (" + ros::this_node::getName() + ")",
@@ -196,9 +197,7 @@ struct PlannerNode::Impl {
   }
 
   void onOdom(const nav_msgs::Odometry::ConstPtr& m) {
-    const double c = scenario.cell_size;
-    const Cell cell{static_cast<int>(std::floor(m->pose.pose.position.x / c)),
-                    static_cast<int>(std::floor(m->pose.pose.position.y / c))};
+    const Cell cell = scenario.frame.cellAt(m->pose.pose.position.x, m->pose.pose.position.y);
     if (!scenario.world.inside(cell)) return;
     std::lock_guard<std::mutex> lock(odom_mutex);
     odom_cell = cell;
@@ -289,8 +288,7 @@ struct PlannerNode::Impl {
     m.step_seconds = r.step_seconds;
     steps_pub.publish(m);
     if (belief_pub) {
-      nav_msgs::OccupancyGrid g =
-          ros_conv::occupancyGrid(scenario.world, scenario.cell_size, belief);
+      nav_msgs::OccupancyGrid g = ros_conv::occupancyGrid(scenario.world, scenario.frame, belief);
       g.header.stamp = m.header.stamp;
       belief_pub.publish(g);
     }

@@ -5,8 +5,8 @@
 
 namespace dtpp {
 
-RosRobotLink::RosRobotLink(ros::NodeHandle& nh, AgentId id, double cell_size)
-    : id_(id), cell_size_(cell_size) {
+RosRobotLink::RosRobotLink(ros::NodeHandle& nh, AgentId id, const MapFrame& frame)
+    : id_(id), frame_(frame) {
   using namespace ros_names;
   // Latched: a simulator that starts after the planner still gets the current command.
   command_pub_ = nh.advertise<dtpp::RobotCommand>(robotTopic(id, kCommandLeaf), 10, true);
@@ -15,7 +15,7 @@ RosRobotLink::RosRobotLink(ros::NodeHandle& nh, AgentId id, double cell_size)
 }
 
 void RosRobotLink::command(Time t, const Cell& from, ActionId action, const Cell& target) {
-  dtpp::RobotCommand m = ros_conv::makeCommand(id_, t, from, action, target, cell_size_);
+  dtpp::RobotCommand m = ros_conv::makeCommand(id_, t, from, action, target, frame_);
   m.header.stamp = ros::Time::now();
   command_pub_.publish(m);
 }

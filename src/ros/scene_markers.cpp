@@ -47,7 +47,8 @@ void checkTruthSize(const GridWorld& w, const std::vector<bool>& true_blocked) {
 
 // A red cross on the top face of every truly blocked uncertain cell's block (visible through a
 // translucent block and on an opaque one), or nothing when no cell is blocked.
-std::optional<SceneMarker> truthMarker(const GridWorld& w, double cs, const SceneStyle& style,
+std::optional<SceneMarker> truthMarker(const GridWorld& w, double cs, const Eigen::Vector2d& origin,
+                                       const SceneStyle& style,
                                        const std::vector<bool>& true_blocked) {
   checkTruthSize(w, true_blocked);
   SceneMarker cross;
@@ -58,7 +59,8 @@ std::optional<SceneMarker> truthMarker(const GridWorld& w, double cs, const Scen
   const double z = std::max(0.01, style.block_height) * cs + 0.012 * cs, r = 0.28 * cs;
   for (int i = 0; i < w.numUncertain(); ++i) {
     if (!true_blocked[i]) continue;
-    const Eigen::Vector3d c = cellCenter(w.uncertainCell(i), cs, z);
+    const Eigen::Vector3d c =
+        cellCenter(w.uncertainCell(i), cs, z) + Eigen::Vector3d(origin.x(), origin.y(), 0.0);
     cross.points.insert(cross.points.end(),
                         {c + Eigen::Vector3d(-r, -r, 0), c + Eigen::Vector3d(r, r, 0),
                          c + Eigen::Vector3d(-r, r, 0), c + Eigen::Vector3d(r, -r, 0)});
@@ -107,11 +109,12 @@ std::vector<SceneMarker> sceneLayerMarkers(const GridSceneState& st,
 
   const double cs = st.cell_size;
   if (!true_blocked.empty()) {
-    std::optional<SceneMarker> cross = truthMarker(w, cs, style, true_blocked);
+    std::optional<SceneMarker> cross = truthMarker(w, cs, st.origin, style, true_blocked);
     if (cross) out.push_back(*cross);
   }
   // Title north of the grid, where the default oblique view (from the south) reads it.
-  const double north = w.height() * cs + 0.6 * cs, mid_x = 0.5 * w.width() * cs;
+  const double north = st.origin.y() + w.height() * cs + 0.6 * cs;
+  const double mid_x = st.origin.x() + 0.5 * w.width() * cs;
   out.push_back(
       textMarker(0, {mid_x, north, 0.7 * cs}, 0.35 * cs, scene.title, scene.overlay.text));
   if (!scene.subtitle.empty())
@@ -124,7 +127,8 @@ std::vector<SceneMarker> truthLayerMarkers(const Scenario& scenario,
                                            const std::vector<bool>& true_blocked,
                                            const SceneStyle& style) {
   std::optional<SceneMarker> cross =
-      truthMarker(scenario.world, scenario.cell_size, style, true_blocked);
+      truthMarker(scenario.world, scenario.cell_size,
+                  {scenario.frame.origin_x, scenario.frame.origin_y}, style, true_blocked);
   if (!cross) return {};
   return {*cross};
 }
@@ -135,6 +139,7 @@ GridSceneState liveSceneState(const Scenario& scenario, const std::vector<double
   GridSceneState st;
   st.world = scenario.world;
   st.cell_size = scenario.cell_size;
+  st.origin = {scenario.frame.origin_x, scenario.frame.origin_y};
   st.t = t;
   st.name = scenario.name;
   st.belief = belief;
@@ -158,7 +163,7 @@ GridSceneState liveSceneState(const Scenario& scenario, const std::vector<double
     } else if (lr.cell) {
       if (!scenario.world.inside(*lr.cell))
         throw InputError("scene", field + ".cell", cellText(*lr.cell), "is outside the grid");
-      rv.position = cellCenter(*lr.cell, cs).head<2>();
+      rv.position = cellCenter(*lr.cell, cs).head<2>() + st.origin;
     } else {
       throw InputError("scene", field, "", "needs a cell or a position");
     }
@@ -166,7 +171,7 @@ GridSceneState liveSceneState(const Scenario& scenario, const std::vector<double
     if (lr.yaw) {
       rv.yaw = *lr.yaw;
     } else if (rv.next_cell) {
-      const Eigen::Vector2d d = cellCenter(*rv.next_cell, cs).head<2>() - rv.position;
+      const Eigen::Vector2d d = cellCenter(*rv.next_cell, cs).head<2>() + st.origin - rv.position;
       if (d.norm() > 1e-9) rv.yaw = std::atan2(d.y(), d.x());
     }
     st.robots.push_back(rv);

@@ -70,19 +70,20 @@ PhysicsWorld::PhysicsWorld(const GridDescription& grid, const PhysicsWorldParams
   dGeomSetData(ground, m.newTag(gt));
 
   const double c = grid.cell_size, W = grid.width * c, H = grid.height * c;
-  const double t = params.wall_thickness;
+  const double t = params.wall_thickness, ox = grid.origin.x(), oy = grid.origin.y();
+  const GridFrame frame = grid.frame();
   GeomTag wall;
   wall.owner = Owner::kWall;
-  m.addStaticBox(0.5 * W, -0.5 * t, W + 2 * t, t, wall);
-  m.addStaticBox(0.5 * W, H + 0.5 * t, W + 2 * t, t, wall);
-  m.addStaticBox(-0.5 * t, 0.5 * H, t, H, wall);
-  m.addStaticBox(W + 0.5 * t, 0.5 * H, t, H, wall);
+  m.addStaticBox(ox + 0.5 * W, oy - 0.5 * t, W + 2 * t, t, wall);
+  m.addStaticBox(ox + 0.5 * W, oy + H + 0.5 * t, W + 2 * t, t, wall);
+  m.addStaticBox(ox - 0.5 * t, oy + 0.5 * H, t, H, wall);
+  m.addStaticBox(ox + W + 0.5 * t, oy + 0.5 * H, t, H, wall);
   for (const Cell& cell : grid.obstacles) {
     if (!inside(cell)) throw std::invalid_argument("PhysicsWorld: obstacle outside the grid");
     GeomTag tag;
     tag.owner = Owner::kObstacle;
     tag.cell = cell;
-    const Eigen::Vector2d ctr = cellCentre(cell, c);
+    const Eigen::Vector2d ctr = frame.centre(cell);
     m.obstacle_geoms[{cell.x, cell.y}] = m.addStaticBox(ctr.x(), ctr.y(), c, c, tag);
   }
   for (size_t i = 0; i < grid.uncertain.size(); ++i) {
@@ -94,7 +95,7 @@ PhysicsWorld::PhysicsWorld(const GridDescription& grid, const PhysicsWorldParams
     GeomTag tag;
     tag.owner = Owner::kUncertain;
     tag.cell = cell;
-    const Eigen::Vector2d ctr = cellCentre(cell, c);
+    const Eigen::Vector2d ctr = frame.centre(cell);
     dGeomID g = m.addStaticBox(ctr.x(), ctr.y(), c, c, tag);
     m.uncertain_geoms[{cell.x, cell.y}] = g;
     m.uncertain_state[{cell.x, cell.y}] = grid.uncertain_blocked[i];
@@ -122,13 +123,13 @@ void PhysicsWorld::addRobot(RobotKind kind, AgentId id, const Cell& cell, double
   auto r = std::make_unique<Impl::Robot>();
   r->kind = kind;
   r->id = id;
-  const Eigen::Vector2d xy = cellCentre(cell, m.grid.cell_size);
+  const Eigen::Vector2d xy = m.grid.frame().centre(cell);
   if (kind == RobotKind::kSegway) {
     m.buildSegway(*r, xy, yaw, pitch_offset);
   } else {
     m.buildTurtlebot(*r, xy, yaw);
   }
-  RobotCommand hold = RobotCommand::forMove(cell, cell, xy, m.grid.cell_size, -1);
+  RobotCommand hold = RobotCommand::forMove(cell, cell, xy, m.grid.frame(), -1);
   r->command = hold;
   if (r->mpc) r->mpc->setCommand(hold);
   if (r->pid) r->pid->setCommand(hold);

@@ -34,7 +34,7 @@ TEST(OccupancyGrid, CellsAndBeliefFromTheGrid) {
   const std::vector<std::string> rows = {"...u...", "...#...", "...#...", "...#...", "......."};
   for (const bool with_belief : {false, true}) {
     const nav_msgs::OccupancyGrid g = ros_conv::occupancyGrid(
-        sc.world, sc.cell_size, with_belief ? std::vector<double>{0.375} : std::vector<double>{});
+        sc.world, sc.frame, with_belief ? std::vector<double>{0.375} : std::vector<double>{});
     ASSERT_EQ(g.info.width, 7u);
     ASSERT_EQ(g.info.height, 5u);
     EXPECT_EQ(g.header.frame_id, "map");
@@ -47,7 +47,7 @@ TEST(OccupancyGrid, CellsAndBeliefFromTheGrid) {
         EXPECT_EQ(g.data[y * 7 + x], expected) << x << "," << y;
       }
   }
-  EXPECT_THROW(ros_conv::occupancyGrid(sc.world, sc.cell_size, {0.1, 0.2}), std::invalid_argument);
+  EXPECT_THROW(ros_conv::occupancyGrid(sc.world, sc.frame, {0.1, 0.2}), std::invalid_argument);
 }
 
 }  // namespace

@@ -13,7 +13,7 @@ ALLOWED=(
   # core/allocation belongs to the allocation work (issue 16, perf); split there, then remove.
   "src/core/allocation/bounded_max_sum.cpp:dtpp::BoundedMaxSumSolver::solve"
   # The goal-candidate drawing (goals) is being added inside it; split after that merge.
-  "src/render/grid_scene.cpp:dtpp::buildGridScene"
+  "src/render/grid_scene.cpp:dtpp::buildGridSceneAtZero"
 )
 command -v ctags >/dev/null && ctags --version | grep -q "Universal Ctags" ||
   { echo "code_size_check: universal-ctags is missing (launch_scripts/install_deps.sh)"; exit 2; }
@@ -22,7 +22,8 @@ command -v ctags >/dev/null && ctags --version | grep -q "Universal Ctags" ||
 long_functions() {
   ctags -x --_xformat='%{line} %{end} %{input} %{scope}::%{name}' --kinds-C++=f \
     --language-force=C++ "$@" | awk -v max="$max_function" \
-    '$2 != "-" && $2 - $1 + 1 > max { print $2 - $1 + 1, $3 ":" $1, $4 }'
+    '$2 != "-" && $2 - $1 + 1 > max { print $2 - $1 + 1, $3 ":" $1, $4 }' |
+    sed -E 's/__anon[0-9a-f]+:://g'  # anonymous namespaces: ctags names them by a hash
 }
 # Prints "LINES FILE" for every file longer than max_file.
 long_files() {

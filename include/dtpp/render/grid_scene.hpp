@@ -45,7 +45,10 @@ struct TaskView {
 
 struct GridSceneState {
   GridWorld world;
-  double cell_size = 1.0;      ///< Metres per cell.
+  double cell_size = 1.0;  ///< Metres per cell.
+  /// Map-frame corner of cell [0, 0] [m] (Scenario::frame's origin); robot positions are in the
+  /// map frame, so a map_server scenario draws where its map says.
+  Eigen::Vector2d origin = Eigen::Vector2d::Zero();
   std::vector<double> belief;  ///< P(blocked) per uncertain cell (GridWorld order), in [0, 1].
   std::vector<RobotView> robots;
   std::vector<TaskView> tasks;

@@ -99,7 +99,8 @@ class PhysicsBridge {
   long contactOnsetCount(PhysicsContactKind kind) const;
 
  private:
-  double cell_size_;
+  double cell_size_;        ///< options.cell_size [m].
+  Eigen::Vector2d origin_;  ///< The scenario's map origin (frame.origin_x, origin_y) [m].
   std::unique_ptr<PhysicsWorld> world_;
 };
 

@@ -9,13 +9,15 @@
 #include <mutex>
 #include <string>
 
+#include "dtpp/core/grid_map.hpp"
 #include "dtpp/runtime/robot_link.hpp"
 
 namespace dtpp {
 
 class RosRobotLink : public RobotLink {
  public:
-  RosRobotLink(ros::NodeHandle& nh, AgentId id, double cell_size);
+  /// `frame`: the scenario's cell-to-metre mapping (commands are in the map frame).
+  RosRobotLink(ros::NodeHandle& nh, AgentId id, const MapFrame& frame);
   void command(Time t, const Cell& from, ActionId action, const Cell& target) override;
   std::optional<RobotArrival> arrival(Time t) override;
   /// Live subscribers of the command topic (the simulator); thread-safe.
@@ -26,7 +28,7 @@ class RosRobotLink : public RobotLink {
   void onObservation(const dtpp::Observation::ConstPtr& msg);
 
   AgentId id_;
-  double cell_size_;
+  MapFrame frame_;
   ros::Publisher command_pub_;
   ros::Subscriber observation_sub_;
   std::mutex mutex_;

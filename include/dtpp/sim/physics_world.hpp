@@ -29,10 +29,13 @@ namespace dtpp {
 struct GridDescription {
   int width = 0;
   int height = 0;
-  double cell_size = 1.0;               ///< c [m].
-  std::vector<Cell> obstacles;          ///< Known obstacles.
-  std::vector<Cell> uncertain;          ///< Uncertain cells.
-  std::vector<bool> uncertain_blocked;  ///< Initial true state of each uncertain cell.
+  double cell_size = 1.0;                            ///< c [m].
+  Eigen::Vector2d origin = Eigen::Vector2d::Zero();  ///< Map-frame corner of cell [0, 0] [m].
+  std::vector<Cell> obstacles;                       ///< Known obstacles.
+  std::vector<Cell> uncertain;                       ///< Uncertain cells.
+  std::vector<bool> uncertain_blocked;               ///< Initial true state of each uncertain cell.
+
+  GridFrame frame() const { return {cell_size, origin}; }
 };
 
 struct PhysicsWorldParams {

@@ -57,6 +57,23 @@ inline Eigen::Vector2d cellCentre(const Cell& cell, double c) {
   return {(cell.x + 0.5) * c, (cell.y + 0.5) * c};
 }
 
+/// Where the grid sits in the map frame (axis-aligned): cell [x, y] covers
+/// [o_x + x c, o_x + (x + 1) c] x [o_y + y c, o_y + (y + 1) c] for cell size c and origin o (a
+/// map_server map's origin; 0 for grids written in the scenario).
+struct GridFrame {
+  double cell_size = 1.0;                            ///< c [m].
+  Eigen::Vector2d origin = Eigen::Vector2d::Zero();  ///< Lower-left corner of cell [0, 0] [m].
+
+  Box2 box(const Cell& cell) const {
+    const double c = cell_size;
+    return {origin.x() + cell.x * c, origin.x() + (cell.x + 1) * c, origin.y() + cell.y * c,
+            origin.y() + (cell.y + 1) * c};
+  }
+  Eigen::Vector2d centre(const Cell& cell) const {
+    return {origin.x() + (cell.x + 0.5) * cell_size, origin.y() + (cell.y + 0.5) * cell_size};
+  }
+};
+
 enum class RobotKind { kSegway, kTurtlebot };
 
 /// One high-level command to a robot's low-level controller (paper Section VI): the waypoint x*,
@@ -78,6 +95,17 @@ struct RobotCommand {
     cmd.waypoint = waypoint;
     cmd.terminal_box = cellBox(next, cell_size);
     cmd.state_box = Box2::hull(cellBox(current, cell_size), cmd.terminal_box);
+    cmd.sequence = sequence;
+    return cmd;
+  }
+  /// The same in a grid placed by `frame`.
+  static RobotCommand forMove(const Cell& current, const Cell& next,
+                              const Eigen::Vector2d& waypoint, const GridFrame& frame,
+                              long sequence) {
+    RobotCommand cmd;
+    cmd.waypoint = waypoint;
+    cmd.terminal_box = frame.box(next);
+    cmd.state_box = Box2::hull(frame.box(current), cmd.terminal_box);
     cmd.sequence = sequence;
     return cmd;
   }
