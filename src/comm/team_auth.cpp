@@ -61,8 +61,13 @@ std::string teamKeyFilePath(const std::string& param) {
 
 MessageAuthenticator::MessageAuthenticator(const TeamKey& key) {
   if (sodium_init() < 0) throw TransportError("libsodium failed to initialise");
-  // The key's inner and outer pads are hashed once here, not per message.
-  crypto_auth_hmacsha512256_init(&keyed_, key.data(), key.size());
+  // The keyed parameter block is set up once here, not per message.
+  static_assert(kTeamKeyBytes >= crypto_generichash_KEYBYTES_MIN &&
+                kTeamKeyBytes <= crypto_generichash_KEYBYTES_MAX);
+  static_assert(kAuthMacBytes == crypto_generichash_BYTES);
+  if (crypto_generichash_init(&keyed_, key.data(), key.size(), kAuthMacBytes) != 0) {
+    throw TransportError("libsodium: crypto_generichash_init failed");
+  }
 }
 
 MessageAuthenticator::~MessageAuthenticator() {
@@ -72,12 +77,12 @@ MessageAuthenticator::~MessageAuthenticator() {
 void MessageAuthenticator::mac(const std::string& channel, const std::uint8_t* data,
                                std::size_t size, const std::uint8_t* trailer_head,
                                std::uint8_t* out) const {
-  crypto_auth_hmacsha512256_state st = keyed_;
-  crypto_auth_hmacsha512256_update(&st, reinterpret_cast<const unsigned char*>(channel.c_str()),
-                                   channel.size() + 1);
-  crypto_auth_hmacsha512256_update(&st, data, size);
-  crypto_auth_hmacsha512256_update(&st, trailer_head, 12);
-  crypto_auth_hmacsha512256_final(&st, out);
+  crypto_generichash_state st = keyed_;  // holds the key block: zeroed below
+  crypto_generichash_update(&st, reinterpret_cast<const unsigned char*>(channel.c_str()),
+                            channel.size() + 1);
+  crypto_generichash_update(&st, data, size);
+  crypto_generichash_update(&st, trailer_head, 12);
+  crypto_generichash_final(&st, out, kAuthMacBytes);
   sodium_memzero(&st, sizeof(st));
 }
 

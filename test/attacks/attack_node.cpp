@@ -85,8 +85,10 @@ class RawSender {
 Bytes stripTrailer(const std::uint8_t* p, std::size_t n) {
   if (n >= dtpp::kAuthTrailerBytes + 8) {
     const std::uint8_t* t = p + n - dtpp::kAuthTrailerBytes;
-    if (t[0] == 'D' && t[1] == 'T' && t[2] == 'A' && t[3] == '1')
-      return Bytes(p, p + n - dtpp::kAuthTrailerBytes);
+    const std::uint32_t magic = static_cast<std::uint32_t>(t[0]) << 24 |
+                                static_cast<std::uint32_t>(t[1]) << 16 |
+                                static_cast<std::uint32_t>(t[2]) << 8 | t[3];
+    if (magic == dtpp::kAuthTrailerMagic) return Bytes(p, p + n - dtpp::kAuthTrailerBytes);
   }
   return Bytes(p, p + n);
 }
@@ -117,7 +119,7 @@ void tamper(dtpp_lcm::state_transfer_t& m) {
   m.step += 1;
 }
 void tamper(dtpp_lcm::ack_t& m) {
-  m.kind = dtpp_lcm::ack_t::KIND_RESEND;
+  m.step += 1;  // e.g. a ready of the next step: would let the others commit early
 }
 
 struct Attack {
@@ -213,7 +215,8 @@ struct Attack {
       sendMessage(c, t);
     }
     Bytes r = bytes;  // with a random trailer
-    r.push_back('D'), r.push_back('T'), r.push_back('A'), r.push_back('1');
+    for (int k = 24; k >= 0; k -= 8)
+      r.push_back(static_cast<std::uint8_t>(dtpp::kAuthTrailerMagic >> k));
     for (std::size_t i = 4; i < dtpp::kAuthTrailerBytes; ++i)
       r.push_back(static_cast<std::uint8_t>(rng()));
     sendMessage(c, r);

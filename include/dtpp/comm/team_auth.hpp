@@ -1,13 +1,17 @@
 #pragma once
-// Authentication of team messages (issue 13) with libsodium's crypto_auth (HMAC-SHA-512-256)
-// under a key the team shares. Every message publish() sends is the LCM encoding followed by a
-// 44-byte trailer (LCM tools decode the message and ignore the trailer):
+// Authentication of team messages (issue 13) with libsodium's keyed BLAKE2b (crypto_generichash
+// with the team key, 32-byte output; libsodium documents it as a MAC) under a key the team
+// shares. Every message publish() sends is the LCM encoding followed by a 44-byte trailer (LCM
+// tools decode the message and ignore the trailer):
 //
-//   "DTA1" | i64 send time (µs since the Unix epoch, big-endian) | 32-byte MAC
+//   "DTA2" | i64 send time (µs since the Unix epoch, big-endian) | 32-byte MAC
 //
 // The MAC covers the LCM channel name and its NUL, the encoded message (whose header carries
 // team, sender, incarnation and per-channel sequence number) and the first 12 trailer bytes.
 // Replay protection on top is ReplayFilter's job.
+// Why BLAKE2b and not crypto_auth (HMAC-SHA-512-256, "DTA1" until 2026-12): every message is
+// verified by every peer, and for the team's 60 to 900-byte messages keyed BLAKE2b costs a third
+// of the HMAC (bench/results_auth.md).
 
 #include <sodium.h>
 
@@ -22,10 +26,10 @@
 
 namespace dtpp {
 
-constexpr std::size_t kTeamKeyBytes = 32;  ///< crypto_auth_KEYBYTES
-constexpr std::size_t kAuthMacBytes = 32;  ///< crypto_auth_BYTES
+constexpr std::size_t kTeamKeyBytes = 32;  ///< crypto_generichash_KEYBYTES
+constexpr std::size_t kAuthMacBytes = 32;  ///< crypto_generichash_BYTES
 constexpr std::size_t kAuthTrailerBytes = 4 + 8 + kAuthMacBytes;
-constexpr std::uint32_t kAuthTrailerMagic = 0x44544131u;  ///< "DTA1"
+constexpr std::uint32_t kAuthTrailerMagic = 0x44544132u;  ///< "DTA2"
 /// Environment variable naming the key file when no ~team_key_file parameter is given.
 constexpr const char* kTeamKeyFileEnv = "DTPP_TEAM_KEY_FILE";
 
@@ -78,7 +82,7 @@ class MessageAuthenticator {
  private:
   void mac(const std::string& channel, const std::uint8_t* data, std::size_t size,
            const std::uint8_t* trailer_head, std::uint8_t* out) const;
-  crypto_auth_hmacsha512256_state keyed_;  // HMAC state after the key, copied per message
+  crypto_generichash_state keyed_;  // BLAKE2b state after the key, copied per message
 };
 
 }  // namespace dtpp

@@ -200,7 +200,7 @@ class TeamTransport {
 
 template <class Msg>
 struct TeamTransport::Slot final : TeamTransport::SlotBase {
-  std::vector<Handler<Msg>> handlers;
+  std::deque<Handler<Msg>> handlers;  // deque: push_back keeps references to the others valid
   std::vector<Check<Msg>> checks;
 
   bool process(TeamTransport& t, TeamChannel c, const std::uint8_t* data,
@@ -238,11 +238,9 @@ struct TeamTransport::Slot final : TeamTransport::SlotBase {
       }
     }
     t.noteDelivered(c, msg.header);
-    // Index loop over copies: a handler may subscribe (growing the vector) while it runs.
-    for (std::size_t i = 0; i < handlers.size(); ++i) {
-      Handler<Msg> handler = handlers[i];
-      handler(msg);
-    }
+    // Index loop by reference, no copy per message: a handler may subscribe while it runs,
+    // which appends to the deque without moving the handler being called.
+    for (std::size_t i = 0; i < handlers.size(); ++i) handlers[i](msg);
     return true;
   }
 };
