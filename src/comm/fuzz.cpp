@@ -184,11 +184,17 @@ void randomizeMessage(dtpp_lcm::state_transfer_t& m, const MessageLimits& lim,
 }
 
 void randomizeMessage(dtpp_lcm::ack_t& m, const MessageLimits& lim, std::mt19937_64& rng) {
-  m.kind = static_cast<std::int8_t>(uniformInt(rng, 0, 1));
-  m.channel = static_cast<std::int8_t>(uniformInt(rng, 0, kNumTeamChannels - 1));
-  m.target = randomAgent(lim, rng);
+  using A = dtpp_lcm::ack_t;
+  m.kind = static_cast<std::int8_t>(uniformInt(rng, A::KIND_READY, A::KIND_TRANSFER_ACK));
   m.step = randomStep(lim, rng);
-  m.iteration = uniformInt(rng, -1, std::min(lim.max_iterations, 100));
+  // The fields of the kind drawn; the others NONE (checkMessage requires it).
+  m.addressee = m.kind == A::KIND_READY ? A::NONE : randomAgent(lim, rng);
+  m.admitted = m.kind == A::KIND_READY && uniformInt(rng, 0, 1) ? randomAgent(lim, rng) : A::NONE;
+  m.task = m.kind == A::KIND_TASK_ACK ? uniformInt(rng, 0, 1 << 20) : A::NONE;
+  const bool resend = m.kind == A::KIND_RESEND;
+  m.resend_channel =
+      static_cast<std::int8_t>(resend ? uniformInt(rng, 0, kNumTeamChannels - 1) : A::NONE);
+  m.resend_round = resend ? uniformInt(rng, -1, std::min(lim.max_iterations, 100)) : A::NONE;
 }
 
 dtpp_lcm::header_t makeHeader(const TransportConfig& config, AgentId sender, std::int64_t seq) {

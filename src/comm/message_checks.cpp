@@ -205,13 +205,31 @@ const char* checkMessage(const dtpp_lcm::state_transfer_t& m, const MessageLimit
 }
 
 const char* checkMessage(const dtpp_lcm::ack_t& m, const MessageLimits& lim) {
-  if (m.kind != dtpp_lcm::ack_t::KIND_ACK && m.kind != dtpp_lcm::ack_t::KIND_RESEND) {
-    return "ack.kind unknown";
-  }
-  if (m.channel < 0 || m.channel >= kNumTeamChannels) return "ack.channel unknown";
-  if (!agentAllowed(m.target, lim)) return "ack.target unknown";
+  using A = dtpp_lcm::ack_t;
   if (!stepOk(m.step, lim)) return "ack.step out of range";
-  if (m.iteration < -1 || m.iteration > lim.max_iterations) return "ack.iteration out of range";
+  const bool ready = m.kind == A::KIND_READY, resend = m.kind == A::KIND_RESEND;
+  const bool task_ack = m.kind == A::KIND_TASK_ACK;
+  if (!ready && !resend && !task_ack && m.kind != A::KIND_TRANSFER_ACK) return "ack.kind unknown";
+  // Each field belongs to some kinds; in the others it must be NONE.
+  if (ready ? m.addressee != A::NONE : !agentAllowed(m.addressee, lim)) {
+    return "ack.addressee unknown (or set in a ready)";
+  }
+  if (ready ? m.admitted != A::NONE && !agentAllowed(m.admitted, lim) : m.admitted != A::NONE) {
+    return "ack.admitted unknown (or set outside a ready)";
+  }
+  if (task_ack ? m.task < 0 : m.task != A::NONE)
+    return "ack.task negative (or set outside a task ack)";
+  if (resend) {
+    if (m.resend_channel < 0 || m.resend_channel >= kNumTeamChannels) {
+      return "ack.resend_channel unknown";
+    }
+    // Round ids: -1, 0, and max-sum rounds up to 1 + 3 (max_iterations - 1) + 2.
+    if (m.resend_round < -1 || m.resend_round > 3 * static_cast<std::int64_t>(lim.max_iterations)) {
+      return "ack.resend_round out of range";
+    }
+  } else if (m.resend_channel != A::NONE || m.resend_round != A::NONE) {
+    return "ack.resend_channel/resend_round set outside a re-send request";
+  }
   return nullptr;
 }
 

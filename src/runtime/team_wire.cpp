@@ -76,34 +76,39 @@ MaxSumRound fromWire(const dtpp_lcm::maxsum_batch_t& b, AgentId sender, AgentId 
   return r;
 }
 
-dtpp_lcm::ack_t ack(TeamChannel channel, std::int8_t kind) {
+// An ack_t of `kind` about `step` with every kind-specific field NONE.
+dtpp_lcm::ack_t ack(std::int8_t kind, Time step) {
   dtpp_lcm::ack_t a{};
   a.kind = kind;
-  a.channel = static_cast<std::int8_t>(channel);
+  a.step = step;
+  a.addressee = a.admitted = a.task = a.resend_round = dtpp_lcm::ack_t::NONE;
+  a.resend_channel = dtpp_lcm::ack_t::NONE;
   return a;
 }
 
-// ack_t carries four messages; `iteration` and `target` mean something else in each.
+// The transport has checked that each kind carries its own fields and NONE in the others.
 void dispatchAck(const dtpp_lcm::ack_t& m, AgentId self, const TeamHandlers& h) {
+  using A = dtpp_lcm::ack_t;
   const Peer from = peerOf(m.header);
-  if (m.kind == dtpp_lcm::ack_t::KIND_RESEND) {
-    if (m.target == self && h.resend)
-      h.resend(from, {static_cast<TeamChannel>(m.channel), m.target, m.step, m.iteration});
-    return;
-  }
-  switch (static_cast<TeamChannel>(m.channel)) {
-    case TeamChannel::kAck:  // ready(t): target = the admitted robot, or the sender for none
-      if (m.iteration == kReadyRound && h.ready) {
+  switch (m.kind) {
+    case A::KIND_READY:
+      if (h.ready) {
         ReadyMessage r{m.step, m.header.sender, std::nullopt};
-        if (m.target != m.header.sender) r.admitted = m.target;
+        if (m.admitted != A::NONE) r.admitted = m.admitted;
         h.ready(from, r);
       }
       break;
-    case TeamChannel::kTask:  // iteration = the task id
-      if (m.target == self && h.task_ack) h.task_ack(from, {m.step, m.target, m.iteration});
+    case A::KIND_RESEND:
+      if (m.addressee == self && h.resend) {
+        h.resend(from,
+                 {static_cast<TeamChannel>(m.resend_channel), m.addressee, m.step, m.resend_round});
+      }
       break;
-    case TeamChannel::kState:
-      if (m.target == self && h.transfer_ack) h.transfer_ack(from, {m.step, m.target});
+    case A::KIND_TASK_ACK:
+      if (m.addressee == self && h.task_ack) h.task_ack(from, {m.step, m.addressee, m.task});
+      break;
+    case A::KIND_TRANSFER_ACK:
+      if (m.addressee == self && h.transfer_ack) h.transfer_ack(from, {m.step, m.addressee});
       break;
     default:
       break;
@@ -204,18 +209,16 @@ void TeamWire::publish(const ResolutionMessage& m) {
 }
 
 void TeamWire::publish(const ReadyMessage& m) {
-  dtpp_lcm::ack_t a = ack(TeamChannel::kAck, dtpp_lcm::ack_t::KIND_ACK);
-  a.target = m.admitted.value_or(self_);
-  a.step = m.step;
-  a.iteration = kReadyRound;
+  dtpp_lcm::ack_t a = ack(dtpp_lcm::ack_t::KIND_READY, m.step);
+  if (m.admitted) a.admitted = *m.admitted;
   transport_.publish(a);
 }
 
 void TeamWire::publish(const ResendRequest& m) {
-  dtpp_lcm::ack_t a = ack(m.channel, dtpp_lcm::ack_t::KIND_RESEND);
-  a.target = m.target;
-  a.step = m.step;
-  a.iteration = m.round;
+  dtpp_lcm::ack_t a = ack(dtpp_lcm::ack_t::KIND_RESEND, m.step);
+  a.addressee = m.target;
+  a.resend_channel = static_cast<std::int8_t>(m.channel);
+  a.resend_round = m.round;
   transport_.publish(a);
 }
 
@@ -235,18 +238,15 @@ void TeamWire::publish(const TaskAnnouncement& m) {
 }
 
 void TeamWire::publish(const TaskAck& m) {
-  dtpp_lcm::ack_t a = ack(TeamChannel::kTask, dtpp_lcm::ack_t::KIND_ACK);
-  a.target = m.announcer;
-  a.step = m.step;
-  a.iteration = m.task;
+  dtpp_lcm::ack_t a = ack(dtpp_lcm::ack_t::KIND_TASK_ACK, m.step);
+  a.addressee = m.announcer;
+  a.task = m.task;
   transport_.publish(a);
 }
 
 void TeamWire::publish(const TransferAck& m) {
-  dtpp_lcm::ack_t a = ack(TeamChannel::kState, dtpp_lcm::ack_t::KIND_ACK);
-  a.target = m.transfer_sender;
-  a.step = m.step;
-  a.iteration = -1;
+  dtpp_lcm::ack_t a = ack(dtpp_lcm::ack_t::KIND_TRANSFER_ACK, m.step);
+  a.addressee = m.transfer_sender;
   transport_.publish(a);
 }
 

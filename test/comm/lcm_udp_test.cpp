@@ -83,12 +83,7 @@ struct ChildReport {
     bool stop = false;
     t.subscribe<dtpp_lcm::heartbeat_t>([&](const dtpp_lcm::heartbeat_t& m) {
       ++report.heartbeats;
-      dtpp_lcm::ack_t ack{};
-      ack.kind = dtpp_lcm::ack_t::KIND_ACK;
-      ack.channel = channelIndex(TeamChannel::kHeartbeat);
-      ack.target = m.header.sender;
-      ack.step = m.step;
-      ack.iteration = -1;
+      dtpp_lcm::ack_t ack = transferAck(m.header.sender, m.step);
       t.publish(ack);
     });
     t.subscribe<dtpp_lcm::maxsum_batch_t>([&](const dtpp_lcm::maxsum_batch_t& m) {
@@ -144,6 +139,17 @@ class EchoPeer {
   int read_fd_ = -1;
 };
 
+// A valid ack_t (transfer acknowledgement) for `addressee` about `step`.
+dtpp_lcm::ack_t transferAck(AgentId addressee, int step) {
+  dtpp_lcm::ack_t a{};
+  a.kind = dtpp_lcm::ack_t::KIND_TRANSFER_ACK;
+  a.step = step;
+  a.addressee = addressee;
+  a.admitted = a.task = a.resend_round = dtpp_lcm::ack_t::NONE;
+  a.resend_channel = dtpp_lcm::ack_t::NONE;
+  return a;
+}
+
 dtpp_lcm::heartbeat_t heartbeat(int step) {
   dtpp_lcm::heartbeat_t h{};
   h.step = step;
@@ -182,7 +188,7 @@ TEST(LcmUdp, TwoProcessesExchangeOverMulticast) {
   std::uint64_t all_acks = 0;
   std::vector<dtpp_lcm::maxsum_batch_t> echoes;
   t.subscribe<dtpp_lcm::ack_t>([&](const dtpp_lcm::ack_t& a) {
-    EXPECT_EQ(a.target, 1);
+    EXPECT_EQ(a.addressee, 1);
     acked.push_back(a.step);
     ++all_acks;
   });

@@ -32,6 +32,17 @@ TransportConfig config(AgentId self) {
   return c;
 }
 
+// A valid ack_t (transfer acknowledgement) for `addressee` about `step`.
+dtpp_lcm::ack_t transferAck(AgentId addressee, int step) {
+  dtpp_lcm::ack_t a{};
+  a.kind = dtpp_lcm::ack_t::KIND_TRANSFER_ACK;
+  a.step = step;
+  a.addressee = addressee;
+  a.admitted = a.task = a.resend_round = dtpp_lcm::ack_t::NONE;
+  a.resend_channel = dtpp_lcm::ack_t::NONE;
+  return a;
+}
+
 dtpp_lcm::heartbeat_t heartbeat(int step) {
   dtpp_lcm::heartbeat_t h{};
   h.step = step;
@@ -300,10 +311,7 @@ TEST(MemoryTransport, HandlersMayPublishAndSubscribeButNotPoll) {
   int acks = 0;
   a.subscribe<dtpp_lcm::ack_t>([&](const dtpp_lcm::ack_t&) { ++acks; });
   b.subscribe<dtpp_lcm::heartbeat_t>([&](const dtpp_lcm::heartbeat_t& m) {
-    dtpp_lcm::ack_t ack{};
-    ack.target = m.header.sender;
-    ack.step = m.step;
-    ack.iteration = -1;
+    dtpp_lcm::ack_t ack = transferAck(m.header.sender, m.step);
     EXPECT_EQ(b.publish(ack), PublishStatus::kSent);
     b.subscribe<dtpp_lcm::barrier_t>([](const dtpp_lcm::barrier_t&) {});
     if (m.step == 1) b.poll(milliseconds(0));

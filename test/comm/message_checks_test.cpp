@@ -205,16 +205,46 @@ TEST(MessageChecks, HeartbeatJoinAck) {
   expectRejections<J>(j, {{"cell outside", [](J& m) { m.cell_known = 1; }},
                           {"cell_known", [](J& m) { m.cell_known = 2; }},
                           {"last_step", [](J& m) { m.last_step = -2; }}});
-  dtpp_lcm::ack_t k{};
-  k.kind = dtpp_lcm::ack_t::KIND_RESEND;
-  k.channel = kNumTeamChannels - 1;
-  k.target = 3;
-  k.iteration = -1;
+  // ack_t: each kind with its own fields, the others NONE (one encoding per message).
   using K = dtpp_lcm::ack_t;
-  expectRejections<K>(k, {{"kind", [](K& m) { m.kind = 2; }},
-                          {"channel", [](K& m) { m.channel = kNumTeamChannels; }},
-                          {"target", [](K& m) { m.target = 0; }},
-                          {"iteration", [](K& m) { m.iteration = -2; }}});
+  K k{};
+  k.kind = K::KIND_RESEND;
+  k.step = 4;
+  k.addressee = 3;
+  k.admitted = k.task = K::NONE;
+  k.resend_channel = kNumTeamChannels - 1;
+  k.resend_round = -1;
+  expectRejections<K>(k, {{"kind", [](K& m) { m.kind = 4; }},
+                          {"resend_channel", [](K& m) { m.resend_channel = kNumTeamChannels; }},
+                          {"addressee", [](K& m) { m.addressee = 0; }},
+                          {"resend_round", [](K& m) { m.resend_round = -2; }},
+                          {"admitted", [](K& m) { m.admitted = 3; }},
+                          {"task", [](K& m) { m.task = 5; }}});
+  K ready = k;
+  ready.kind = K::KIND_READY;
+  ready.addressee = K::NONE;
+  ready.resend_channel = K::NONE;
+  ready.resend_round = K::NONE;
+  EXPECT_EQ(checkMessage(ready, limits()), nullptr);
+  ready.admitted = 2;
+  expectRejections<K>(ready, {{"admitted", [](K& m) { m.admitted = 0; }},
+                              {"addressee", [](K& m) { m.addressee = 2; }},
+                              {"resend_channel", [](K& m) { m.resend_channel = 0; }},
+                              {"resend_round", [](K& m) { m.resend_round = 0; }},
+                              {"task", [](K& m) { m.task = 0; }}});
+  K task_ack = ready;
+  task_ack.kind = K::KIND_TASK_ACK;
+  task_ack.admitted = K::NONE;
+  task_ack.addressee = 1;
+  task_ack.task = 17;
+  expectRejections<K>(task_ack, {{"task", [](K& m) { m.task = K::NONE; }},
+                                 {"addressee", [](K& m) { m.addressee = K::NONE; }},
+                                 {"admitted", [](K& m) { m.admitted = 1; }}});
+  K transfer_ack = task_ack;
+  transfer_ack.kind = K::KIND_TRANSFER_ACK;
+  transfer_ack.task = K::NONE;
+  expectRejections<K>(transfer_ack, {{"task", [](K& m) { m.task = 17; }},
+                                     {"resend_round", [](K& m) { m.resend_round = 3; }}});
 }
 
 TEST(MessageChecks, StateTransfer) {

@@ -1,8 +1,9 @@
 #pragma once
 // The edge between the runtime's domain messages (team_messages.hpp) and the generated LCM
 // structs: the only file of the runtime that reads or fills dtpp_lcm fields (state transfers
-// aside, whose encoding is state_transfer.hpp). ack_t carries four different messages; here each
-// is told apart and given its own struct.
+// aside, whose encoding is state_transfer.hpp). ack_t carries four kinds of small messages (ready,
+// re-send request, task ack, transfer ack), each in its own fields; here each becomes its own
+// struct.
 
 #include <functional>
 
