@@ -15,6 +15,8 @@
   <arg name="step_timeout" default="60"/>  <!-- simulator; > member_timeout (5 s) -->
   <arg name="die" default="-1"/>      <!-- planner 3's die_at_step (-1: lives) -->
   <arg name="exact" default="true"/>  <!-- false with die: the checker expects robot 3 dropped -->
+  <!-- Drop counters every finishing planner must have counted (fault_checker ~expect_drops). -->
+  <arg name="expect_drops" default=""/>
   <arg name="time_limit" default="300"/>
   <arg name="checker_timeout" default="270"/>
   <arg name="key" default="/tmp/$(anon dtpp_attack_key).key"/>
@@ -61,6 +63,7 @@
     <param name="scenario" value="$(arg scenario)"/> <param name="seed" value="$(arg seed)"/>
     <param name="records" value="$(arg records)_1.jsonl,$(arg records)_2.jsonl,$(arg records)_3.jsonl"/>
     <param name="steps" value="$(arg steps)"/> <param name="exact" value="$(arg exact)"/>
+    <param name="expect_drops" value="$(arg expect_drops)"/>
     <param name="dead" value="3" unless="$(eval arg('die') &lt; 0)"/>
     <param name="timeout" value="$(arg checker_timeout)"/>
   </test>

@@ -261,6 +261,85 @@ TEST_F(AuthPipeline, ReplaysAndStaleTrafficAreDropped) {
   EXPECT_EQ(hb().dropped_replayed, 4u);
 }
 
+// A publish-only endpoint that keeps every buffer it sends (what a sniffer on the wire records).
+class RecordingTransport final : public TeamTransport {
+ public:
+  RecordingTransport(std::shared_ptr<MemoryBus> bus, TransportConfig config)
+      : TeamTransport(std::move(config)), bus_(std::move(bus)) {}
+  std::vector<std::vector<std::uint8_t>> sent;
+
+ protected:
+  bool backendPublish(TeamChannel, const std::string& channel, const std::uint8_t* data,
+                      std::size_t size) override {
+    sent.emplace_back(data, data + size);
+    bus_->deliver(channel, data, size);
+    return true;
+  }
+  void backendSubscribe(TeamChannel, const std::string&) override {}
+  bool backendWait(std::chrono::milliseconds) override { return true; }
+
+ private:
+  std::shared_ptr<MemoryBus> bus_;
+};
+
+TEST_F(AuthPipeline, EarlierIncarnationReplayedAfterRestartIsDropped) {
+  MemoryTransport attacker(bus, config(3, std::nullopt, clock));
+  auto replay = [&](const RecordingTransport& life) {
+    for (const auto& b : life.sent)
+      attacker.publishRaw(TeamChannel::kHeartbeat, b.data(), b.size());
+  };
+  // Robot 1's first life (incarnation 500): five heartbeats, sequence numbers 0..4.
+  RecordingTransport life1(bus, config(1, key(9), clock));
+  for (int s = 0; s < 5; ++s) life1.publish(heartbeat(s));
+  pump();
+  ASSERT_EQ(got, (std::vector<int>{0, 1, 2, 3, 4}));
+  // It restarts (incarnation 501): its sequence numbers start at 0 again.
+  auto restarted = config(1, key(9), clock);
+  restarted.incarnation = 501;
+  RecordingTransport life2(bus, restarted);
+  life2.publish(heartbeat(10));
+  pump();
+  ASSERT_EQ(got.back(), 10);
+  // Life 1 replayed 1 s later (fresh, and its numbers 1..4 above life 2's 0): only the
+  // incarnation tells it apart, and every copy is refused.
+  clock->now += 1'000'000;
+  replay(life1);
+  pump();
+  EXPECT_EQ(got.size(), 6u);
+  EXPECT_EQ(hb().dropped_replayed, 5u);
+  // Life 2 goes on with the numbers life 1 used: accepted; its own copies are duplicates.
+  life2.publish(heartbeat(11));
+  life2.publish(heartbeat(12));
+  pump();
+  EXPECT_EQ(got.back(), 12);
+  replay(life2);
+  pump();
+  EXPECT_EQ(got.size(), 8u);
+  EXPECT_EQ(hb().dropped_replayed, 8u);
+  // A receiver that starts now and hears life 2 first refuses life 1 as well.
+  auto late_cfg = config(2, key(9), clock);
+  late_cfg.self_id = 3;
+  MemoryTransport late(bus, late_cfg);
+  std::vector<int> late_got;
+  late.subscribe<dtpp_lcm::heartbeat_t>(
+      [&](const dtpp_lcm::heartbeat_t& h) { late_got.push_back(h.step); });
+  life2.publish(heartbeat(13));
+  late.poll(std::chrono::milliseconds(0));
+  replay(life1);
+  late.poll(std::chrono::milliseconds(0));
+  EXPECT_EQ(late_got, std::vector<int>{13});
+  EXPECT_EQ(late.stats()[TeamChannel::kHeartbeat].dropped_replayed, 5u);
+  // Beyond the freshness bound nobody takes life 1, whatever it heard before.
+  clock->now += 5'000'000;
+  MemoryTransport fresh(bus, late_cfg);
+  int fresh_got = 0;
+  fresh.subscribe<dtpp_lcm::heartbeat_t>([&](const dtpp_lcm::heartbeat_t&) { ++fresh_got; });
+  replay(life1);
+  fresh.poll(std::chrono::milliseconds(0));
+  EXPECT_EQ(fresh_got, 0);
+  EXPECT_EQ(fresh.stats()[TeamChannel::kHeartbeat].dropped_stale, 5u);
+}
+
 TEST_F(AuthPipeline, WithoutKeyBehavesAsBefore) {
   auto a = config(1, std::nullopt, clock), b = config(2, std::nullopt, clock);
   MemoryTransport tx(bus, a), rx(bus, b);

@@ -10,10 +10,12 @@
 //  - ~dead (if >= 0) left the team, never moved again (unless ~rejoin) and its tasks went to the
 //    others; with ~rejoin it is a member again later;
 //  - ~exact: the records equal dtpp_run's on the same scenario and seed;
-//  - ~expect_fuzz: every planner counted dropped buffers on every channel.
+//  - ~expect_fuzz: every planner counted dropped buffers on every channel;
+//  - ~expect_drops (e.g. "dropped_replayed"): every finishing planner counted, summed over its
+//    channels, at least one drop of each named counter (the attack was seen and refused).
 // Parameters: ~scenario, ~records (comma-separated files), ~seed (1), ~steps (10), ~timeout (s,
 // 150, times DTPP_TEST_TIME_SCALE), ~dead (-1), ~rejoin (false), ~exact (false),
-// ~expect_fuzz (false).
+// ~expect_fuzz (false), ~expect_drops ("", comma-separated counter names).
 
 #include <dtpp/Observation.h>
 #include <gtest/gtest.h>
@@ -45,6 +47,7 @@ TEST(FaultChecker, TeamSurvivesAgreesAndNeverCollides) {
   int seed = 1, steps = 10, dead = -1;
   double timeout = 150.0;
   bool rejoin = false, exact = false, expect_fuzz = false;
+  std::string expect_drops;
   ASSERT_TRUE(pnh.getParam("scenario", path));
   ASSERT_TRUE(pnh.getParam("records", records));
   pnh.getParam("seed", seed);
@@ -54,6 +57,7 @@ TEST(FaultChecker, TeamSurvivesAgreesAndNeverCollides) {
   pnh.getParam("rejoin", rejoin);
   pnh.getParam("exact", exact);
   pnh.getParam("expect_fuzz", expect_fuzz);
+  pnh.getParam("expect_drops", expect_drops);
   const dtpp::Scenario sc = dtpp::loadScenario(path);
   const std::vector<std::string> files = dtpp::test::splitList(records);
   std::vector<ros::Subscriber> subs;
@@ -191,6 +195,19 @@ TEST(FaultChecker, TeamSurvivesAgreesAndNeverCollides) {
             << "planner " << id << " " << dtpp::teamChannelSuffix(c);
       }
     EXPECT_EQ(finals.size(), sc.agents.size());
+  }
+
+  for (const std::string& counter : dtpp::test::splitList(expect_drops)) {
+    for (int id : finishers) {
+      std::uint64_t n = 0;
+      for (dtpp::TeamChannel c : dtpp::kAllTeamChannels) {
+        const auto& ch = finals[id]["channels"][dtpp::teamChannelSuffix(c)];
+        ASSERT_TRUE(ch.contains(counter)) << "planner " << id << ": no counter " << counter;
+        n += ch[counter].get<std::uint64_t>();
+      }
+      EXPECT_GT(n, 0u) << "planner " << id << " counted no " << counter
+                       << " drop: the attack was not refused by the check it targets";
+    }
   }
 
   if (exact) {
