@@ -20,9 +20,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
-#include <fstream>
 #include <random>
-#include <sstream>
 #include <string>
 #include <unordered_set>
 
@@ -34,9 +32,7 @@
 #include "dtpp/comm/udpm_receiver.hpp"
 #include "dtpp/comm/udpm_wire.hpp"
 #include "dtpp/core/error.hpp"
-#include "dtpp/core/scenario.hpp"
-#include "dtpp/ros/param_loader.hpp"
-#include "dtpp/ros/planner_node.hpp"
+#include "team_outsider.hpp"
 
 namespace {
 
@@ -243,28 +239,15 @@ int main(int argc, char** argv) {
   ros::NodeHandle pnh("~");
   try {
     const dtpp::ParamLoader p(pnh);
-    const std::string path = p.requiredString("scenario");
-    const dtpp::Scenario sc = dtpp::loadScenario(path);
-    std::ifstream in(path);
-    std::stringstream text;
-    text << in.rdbuf();
-    const int seed = p.get<int>("seed", 1);
+    const dtpp::test::TeamOutsider outsider = dtpp::test::teamOutsider(p);
     const std::string mode = p.get<std::string>("mode", "forge");
     const long count = static_cast<long>(p.getInRange("count", 1000000.0, 0.0, 1e8));
     const double rate = p.getInRange("rate", 20000.0, 1.0, 1e6);
     const double duration = p.getInRange("duration", 0.0, 0.0, 3600.0);
     const double period = p.getInRange("period", 0.2, 0.001, 60.0);
     const double replay_period = p.getInRange("replay_period", 2.0, 0.01, 600.0);
-    dtpp::TransportConfig cfg;
-    cfg.team = p.get<int>("team", 0);
-    cfg.fingerprint = dtpp::plannerFingerprint(
-        text.str(), static_cast<std::uint64_t>(seed), p.get<std::string>("allocator", "maxsum"),
-        p.get<bool>("local_resolution", true), p.get<bool>("external_tasks", false));
+    dtpp::TransportConfig cfg = outsider.config;
     cfg.incarnation = static_cast<std::int64_t>(ros::WallTime::now().toNSec());
-    for (const dtpp::AgentSpec& a : sc.agents) cfg.limits.agents.push_back(a.id);
-    cfg.limits.grid_width = sc.world.width();
-    cfg.limits.grid_height = sc.world.height();
-    cfg.limits.num_observations = 1 << sc.world.numUncertain();
     const dtpp::LcmUrl url = dtpp::parseLcmUrl(p.get<std::string>("lcm_url", dtpp::kDefaultLcmUrl));
     if (mode != "crash_pair" && mode != "fragment_fuzz" && mode != "forge" && mode != "replay" &&
         mode != "flood")

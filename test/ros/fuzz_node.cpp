@@ -11,43 +11,29 @@
 
 #include <ros/ros.h>
 
-#include <fstream>
 #include <random>
-#include <sstream>
 
+#include "../attacks/team_outsider.hpp"
 #include "dtpp/comm/fuzz.hpp"
 #include "dtpp/comm/lcm_transport.hpp"
 #include "dtpp/core/error.hpp"
-#include "dtpp/core/scenario.hpp"
-#include "dtpp/ros/param_loader.hpp"
-#include "dtpp/ros/planner_node.hpp"
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "fuzz_node");
   ros::NodeHandle pnh("~");
   try {
     const dtpp::ParamLoader p(pnh);
-    const std::string path = p.requiredString("scenario");
-    const dtpp::Scenario sc = dtpp::loadScenario(path);
-    std::ifstream in(path);
-    std::stringstream text;
-    text << in.rdbuf();
-    const int seed = p.get<int>("seed", 1);
+    const dtpp::test::TeamOutsider outsider = dtpp::test::teamOutsider(p);
+    const dtpp::Scenario& sc = outsider.scenario;
     const double rate = p.getInRange("rate", 20.0, 0.1, 1000.0);
     const int max_bytes = static_cast<int>(p.getInRange("max_bytes", 600, 8, 65536));
-    dtpp::TransportConfig cfg;
-    cfg.team = p.get<int>("team", 0);
+    dtpp::TransportConfig cfg = outsider.config;
     cfg.self_id = 1000;  // never a robot of the test scenarios
-    cfg.fingerprint = dtpp::plannerFingerprint(
-        text.str(), static_cast<std::uint64_t>(seed), p.get<std::string>("allocator", "maxsum"),
-        p.get<bool>("local_resolution", true), p.get<bool>("external_tasks", false));
     for (const dtpp::AgentSpec& a : sc.agents) {
-      cfg.limits.agents.push_back(a.id);
-      if (a.id == cfg.self_id) p.fail("scenario", path, "robot id 1000 is reserved for the fuzzer");
+      if (a.id == cfg.self_id) {
+        p.fail("scenario", outsider.scenario_path, "robot id 1000 is reserved for the fuzzer");
+      }
     }
-    cfg.limits.grid_width = sc.world.width();
-    cfg.limits.grid_height = sc.world.height();
-    cfg.limits.num_observations = 1 << sc.world.numUncertain();
     dtpp::LcmTransportOptions lcm;
     lcm.url = p.get<std::string>("lcm_url", lcm.url);
     dtpp::LcmTransport transport(cfg, lcm);
