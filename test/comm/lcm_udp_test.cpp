@@ -23,6 +23,17 @@
 namespace dtpp {
 namespace {
 
+// A valid ack_t (transfer acknowledgement) for `addressee` about `step`.
+dtpp_lcm::ack_t transferAck(AgentId addressee, int step) {
+  dtpp_lcm::ack_t a{};
+  a.kind = dtpp_lcm::ack_t::KIND_TRANSFER_ACK;
+  a.step = step;
+  a.addressee = addressee;
+  a.admitted = a.task = a.resend_round = dtpp_lcm::ack_t::NONE;
+  a.resend_channel = dtpp_lcm::ack_t::NONE;
+  return a;
+}
+
 using std::chrono::milliseconds;
 
 constexpr int kStopStep = 999999;
@@ -138,17 +149,6 @@ class EchoPeer {
   pid_t pid_ = -1;
   int read_fd_ = -1;
 };
-
-// A valid ack_t (transfer acknowledgement) for `addressee` about `step`.
-dtpp_lcm::ack_t transferAck(AgentId addressee, int step) {
-  dtpp_lcm::ack_t a{};
-  a.kind = dtpp_lcm::ack_t::KIND_TRANSFER_ACK;
-  a.step = step;
-  a.addressee = addressee;
-  a.admitted = a.task = a.resend_round = dtpp_lcm::ack_t::NONE;
-  a.resend_channel = dtpp_lcm::ack_t::NONE;
-  return a;
-}
 
 dtpp_lcm::heartbeat_t heartbeat(int step) {
   dtpp_lcm::heartbeat_t h{};
