@@ -9,8 +9,8 @@
 
 namespace dtpp {
 
-/// Largest task id the runtime accepts: acknowledgements carry it in ack_t.iteration, which the
-/// transport bounds by MessageLimits::max_iterations (2^20 by default).
+/// Largest task id the runtime accepts from the wire (task acknowledgements carry the id in
+/// ack_t.task; an ack naming no pending announcement is ignored).
 constexpr TaskId kMaxWireTaskId = 1 << 20;
 /// Longest task horizon tf - t0 accepted from outside (policy synthesis grows with it).
 constexpr int kMaxTaskHorizon = 1000;
