@@ -54,7 +54,7 @@ dtpp_rostest(ros/segway_physics.test planner_node simulator_node physics_checker
 dtpp_rostest(ros/snapshot.test snapshot_node trace_player snapshot_checker)
 # Issue 13 attack suite: keyed planners against an outsider on the multicast group (93_attacks).
 set(attack attack_node fault_checker ${team})
-foreach(name crash_pair flood forge fragment_fuzz replay replay_dead)
+foreach(name crash_pair flood forge fragment_fuzz replay replay_dead replay_rejoin)
   dtpp_rostest(attacks/attack_${name}.test ${attack})
 endforeach()
 # ROS conventions and rviz (98_ros_conventions).
