@@ -39,6 +39,46 @@ struct SynthesisOptions {
   /// Threads of the factored solver (>= 1; 0 = the machine's cores). The policy is bit-identical
   /// for every thread count: each (h, s) backup is computed by one thread from step h - 1 alone.
   int threads = 1;
+  /// What V_J counts: moves (the model's cost J) or steps before arrival (every action, IDLE
+  /// included, costs time_cost).
+  SecondaryObjective secondary = SecondaryObjective::kMoves;
+  /// Cost of one step before arrival under SecondaryObjective::kTime (>= 0).
+  double time_cost = 1.0;
+};
+
+/// Goal set G as (state, environment) pairs: a fixed goal cell is in G in every environment, an
+/// uncertain goal candidate only in the environments where it is a real goal. Reaching any pair
+/// of G by tf achieves the task (V_G); G is absorbing (values (1, 0) there).
+class GoalSet {
+ public:
+  GoalSet() = default;
+  GoalSet(int num_states, int num_envs);
+  /// The goal set {(s, e) : s in `states`, every e}. Throws ModelError on a state out of range.
+  static GoalSet ofStates(const Momdp& m, const std::vector<StateId>& states);
+  /// Adds (s, e) for every e.
+  void addState(StateId s);
+  /// Adds (s, e). Throws ModelError when s or e is out of range.
+  void addPair(StateId s, EnvId e);
+  int numStates() const { return ns_; }
+  int numEnvs() const { return ne_; }
+  /// (s, e) in G for every e.
+  bool always(StateId s) const { return count_[s] == ne_; }
+  /// (s, e) in G for some e.
+  bool sometimes(StateId s) const { return count_[s] > 0; }
+  bool contains(StateId s, EnvId e) const {
+    return count_[s] == ne_ || (count_[s] > 0 && envs_[s][e] != 0);
+  }
+  /// Indicator over E of {e : (s, e) in G}.
+  Eigen::VectorXd indicator(StateId s) const;
+  /// always(s) per state (the mask the solvers treat as absorbing goal states).
+  std::vector<bool> alwaysMask() const;
+  /// sometimes(s) per state.
+  std::vector<bool> sometimesMask() const;
+
+ private:
+  int ns_ = 0, ne_ = 0;
+  std::vector<int> count_;
+  std::vector<std::vector<char>> envs_;  // per state, filled on the first addPair
 };
 
 /// Goal set G as a membership vector over S.
@@ -52,11 +92,18 @@ std::vector<int> goalDistance(const Momdp& m, const std::vector<bool>& goal);
 /// Exact backward DP for an MDP (requires m.isMdp()). Cost O(horizon * sum of transitions).
 TaskPolicyPtr synthesizeMdpPolicy(const Momdp& m, const std::vector<StateId>& goal, int horizon,
                                   const SynthesisOptions& options = {});
+TaskPolicyPtr synthesizeMdpPolicy(const Momdp& m, const GoalSet& goal, int horizon,
+                                  const SynthesisOptions& options = {});
 
 /// Point-based value iteration for a MOMDP. Belief points: the simplex corners, `initial`, and
 /// the beliefs reachable from (s, initial) for s in `start_states` (all states when empty),
 /// breadth first, until options.max_belief_points are collected.
+/// With uncertain goals, the backup of a state that is a goal in some environments is the
+/// ordinary backup with alpha components (1, 0) in those environments (the plan stops there).
 TaskPolicyPtr synthesizeMomdpPolicy(const Momdp& m, const std::vector<StateId>& goal, int horizon,
+                                    const Belief& initial, const std::vector<StateId>& start_states,
+                                    const SynthesisOptions& options = {});
+TaskPolicyPtr synthesizeMomdpPolicy(const Momdp& m, const GoalSet& goal, int horizon,
                                     const Belief& initial, const std::vector<StateId>& start_states,
                                     const SynthesisOptions& options = {});
 
@@ -64,5 +111,16 @@ TaskPolicyPtr synthesizeMomdpPolicy(const Momdp& m, const std::vector<StateId>& 
 TaskPolicyPtr synthesizePolicy(const Momdp& m, const std::vector<StateId>& goal, int horizon,
                                const Belief& initial, const std::vector<StateId>& start_states,
                                const SynthesisOptions& options = {});
+TaskPolicyPtr synthesizePolicy(const Momdp& m, const GoalSet& goal, int horizon,
+                               const Belief& initial, const std::vector<StateId>& start_states,
+                               const SynthesisOptions& options = {});
+
+/// The per-step cost the solvers use: E[J | s, a, e] for SecondaryObjective::kMoves, else
+/// options.time_cost for every action.
+inline double stepCost(const Momdp& m, StateId s, ActionId a, EnvId e,
+                       const SynthesisOptions& options) {
+  return options.secondary == SecondaryObjective::kTime ? options.time_cost
+                                                        : m.expectedCost(s, a, e);
+}
 
 }  // namespace dtpp

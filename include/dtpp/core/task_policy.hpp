@@ -26,7 +26,10 @@ class TaskPolicy {
   /// Values at `steps_to_go` in [0, horizon()] (throws std::out_of_range otherwise). In a goal
   /// state the values are (1, 0, IDLE): reaching counts at any time, and IDLE costs nothing.
   virtual PolicyValue evaluate(int steps_to_go, StateId s, const Belief& b) const = 0;
+  /// Whether s is in G in every environment.
   virtual bool isGoal(StateId s) const = 0;
+  /// Whether (s, e) is in G (an uncertain goal is a goal only in some environments).
+  virtual bool isGoalIn(StateId s, EnvId /*e*/) const { return isGoal(s); }
 };
 
 using TaskPolicyPtr = std::shared_ptr<const TaskPolicy>;

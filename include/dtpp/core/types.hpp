@@ -13,6 +13,12 @@ using AgentId = int;   ///< Robot id, as written in scenario files (any int, uni
 using TaskId = int;    ///< Task id, as written in scenario files (any int, unique).
 using Time = int;      ///< Discrete planning step t = 0, 1, ...
 
+/// A task's secondary objective (after the reach probability V_G): what V_J counts.
+enum class SecondaryObjective {
+  kMoves,  ///< Every move costs; IDLE is free (the paper's J).
+  kTime,   ///< Every step before arrival costs the same, IDLE included (arrival time).
+};
+
 /// A grid cell [x, y]: x the column from the left, y the row from the bottom (ROS map frame);
 /// ordered by y, then x (the order of grid states).
 struct Cell {

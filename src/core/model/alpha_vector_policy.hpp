@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "dtpp/core/synthesis.hpp"
 #include "dtpp/core/task_policy.hpp"
 #include "lexicographic.hpp"
 
@@ -47,9 +48,47 @@ inline AlphaSet constantSet(int ne, double reach, ActionId a) {
   return set;
 }
 
+/// The alpha set of a state that is a goal in some environments: `set` with components (1, 0) in
+/// those environments (the plan ends there), identical pairs merged. Adding the same mass to
+/// every pair at a belief keeps the lexicographic choice of the backup.
+inline AlphaSet withGoalComponents(const AlphaSet& set, const Eigen::VectorXd& goal) {
+  AlphaSet out;
+  std::vector<Eigen::VectorXd> rs, vs;
+  for (int k = 0; k < set.size(); ++k) {
+    Eigen::VectorXd r = set.reach.col(k), v = set.value.col(k);
+    for (Eigen::Index e = 0; e < goal.size(); ++e)
+      if (goal[e] > 0.0) {
+        r[e] = 1.0;
+        v[e] = 0.0;
+      }
+    bool duplicate = false;
+    for (size_t j = 0; j < rs.size() && !duplicate; ++j)
+      duplicate = out.action[j] == set.action[k] && rs[j] == r && vs[j] == v;
+    if (duplicate) continue;
+    rs.push_back(std::move(r));
+    vs.push_back(std::move(v));
+    out.action.push_back(set.action[k]);
+  }
+  out.reach.resize(goal.size(), static_cast<Eigen::Index>(rs.size()));
+  out.value.resize(goal.size(), static_cast<Eigen::Index>(rs.size()));
+  for (size_t j = 0; j < rs.size(); ++j) {
+    out.reach.col(static_cast<Eigen::Index>(j)) = rs[j];
+    out.value.col(static_cast<Eigen::Index>(j)) = vs[j];
+  }
+  return out;
+}
+
+/// The constant set of a state from which G is out of reach in h steps: reach 0, IDLE, and the
+/// value of h steps of cost `step_cost` (0 for moves; under the time objective every step costs).
+inline AlphaSet missedSet(int ne, int h, double step_cost, ActionId idle) {
+  AlphaSet set = constantSet(ne, 0.0, idle);
+  if (step_cost > 0.0) set.value.setConstant(-h * step_cost);
+  return set;
+}
+
 class AlphaVectorPolicy : public TaskPolicy {
  public:
-  AlphaVectorPolicy(int horizon, int num_states, std::vector<bool> goal, double tol,
+  AlphaVectorPolicy(int horizon, int num_states, GoalSet goal, double tol,
                     double value_tol)
       : horizon_(horizon),
         num_states_(num_states),
@@ -58,7 +97,10 @@ class AlphaVectorPolicy : public TaskPolicy {
         value_tol_(value_tol),
         sets_(static_cast<size_t>(horizon + 1) * num_states) {}
   int horizon() const override { return horizon_; }
-  bool isGoal(StateId s) const override { return goal_[s]; }
+  bool isGoal(StateId s) const override { return goal_.always(s); }
+  bool isGoalIn(StateId s, EnvId e) const override {
+    return s >= 0 && s < num_states_ && e >= 0 && e < goal_.numEnvs() && goal_.contains(s, e);
+  }
   PolicyValue evaluate(int steps_to_go, StateId s, const Belief& b) const override {
     if (steps_to_go < 0 || steps_to_go > horizon_ || s < 0 || s >= num_states_)
       throw std::out_of_range("AlphaVectorPolicy::evaluate: steps_to_go or state out of range");
@@ -82,11 +124,11 @@ class AlphaVectorPolicy : public TaskPolicy {
   void share(int h, StateId s, std::shared_ptr<const AlphaSet> set) {
     sets_[static_cast<size_t>(h) * num_states_ + s] = std::move(set);
   }
-  const std::vector<bool>& goal() const { return goal_; }
+  const GoalSet& goal() const { return goal_; }
 
  private:
   int horizon_, num_states_;
-  std::vector<bool> goal_;
+  GoalSet goal_;
   double tol_, value_tol_;
   std::vector<std::shared_ptr<const AlphaSet>> sets_;
 };

@@ -43,7 +43,7 @@ struct Csr {
   std::vector<double> cost;
 };
 
-Csr flatten(const Momdp& m) {
+Csr flatten(const Momdp& m, const SynthesisOptions& options) {
   Csr c;
   const int na = m.numActions();
   c.begin.reserve(static_cast<size_t>(m.numStates()) * na + 1);
@@ -54,7 +54,7 @@ Csr flatten(const Momdp& m) {
         c.next.push_back(o.index);
         c.prob.push_back(o.probability);
       }
-      c.cost.push_back(m.expectedCost(s, a, 0));
+      c.cost.push_back(stepCost(m, s, a, 0, options));
     }
   c.begin.push_back(static_cast<int>(c.next.size()));
   return c;
@@ -64,10 +64,21 @@ Csr flatten(const Momdp& m) {
 
 TaskPolicyPtr synthesizeMdpPolicy(const Momdp& m, const std::vector<StateId>& goal, int horizon,
                                   const SynthesisOptions& options) {
+  return synthesizeMdpPolicy(m, GoalSet::ofStates(m, goal), horizon, options);
+}
+
+TaskPolicyPtr synthesizeMdpPolicy(const Momdp& m, const GoalSet& goal, int horizon,
+                                  const SynthesisOptions& options) {
   if (!m.isMdp()) throw ModelError("synthesizeMdpPolicy: model has |E| > 1");
   if (horizon < 0) throw ModelError("synthesizeMdpPolicy: negative horizon");
-  auto policy = std::make_shared<MdpPolicy>(horizon, m.numStates(), goalMask(m, goal));
-  const Csr csr = flatten(m);
+  if (goal.numStates() != m.numStates() || goal.numEnvs() != 1)
+    throw ModelError("synthesizeMdpPolicy: goal set does not match the model");
+  if (options.time_cost < 0.0) throw ModelError("synthesizeMdpPolicy: negative time cost");
+  auto policy = std::make_shared<MdpPolicy>(horizon, m.numStates(), goal.alwaysMask());
+  const Csr csr = flatten(m, options);
+  // Under the time objective a state that cannot reach G still pays every step.
+  const double missed_step =
+      options.secondary == SecondaryObjective::kTime ? options.time_cost : 0.0;
   const std::vector<int> dist = goalDistance(m, policy->goal_);
   const int ns = m.numStates(), na = m.numActions();
   const ActionId idle = m.idleAction();
@@ -91,7 +102,10 @@ TaskPolicyPtr synthesizeMdpPolicy(const Momdp& m, const std::vector<StateId>& go
         reach[s] = 1.0;
         continue;
       }
-      if (dist[s] > h) continue;  // G out of reach in h steps: (0, 0, IDLE), as a backup gives
+      if (dist[s] > h) {  // G out of reach in h steps: (0, -h c, IDLE), as a backup gives
+        value[s] = -h * missed_step;
+        continue;
+      }
       double best_reach = -1.0;
       for (ActionId a = 0; a < na; ++a) {
         const int row = s * na + a;

@@ -20,6 +20,8 @@ namespace {
 using detail::AlphaSet;
 using detail::AlphaVectorPolicy;
 using detail::constantSet;
+using detail::missedSet;
+using detail::withGoalComponents;
 using detail::selectPair;
 
 // Model pieces reused across all backups of one solve.
@@ -30,7 +32,7 @@ struct ModelCache {
   std::vector<std::vector<std::pair<StateId, Eigen::VectorXd>>> next;  // (s', T_s(s,a,.,s'))
 };
 
-ModelCache buildCache(const Momdp& m) {
+ModelCache buildCache(const Momdp& m, const SynthesisOptions& options) {
   const int ns = m.numStates(), na = m.numActions(), ne = m.numEnvs(), no = m.numObservations();
   ModelCache c;
   c.env.resize(static_cast<size_t>(ns) * na);
@@ -59,7 +61,7 @@ ModelCache buildCache(const Momdp& m) {
       c.cost[i].resize(ne);
       std::vector<std::pair<StateId, Eigen::VectorXd>> next;
       for (EnvId e = 0; e < ne; ++e) {
-        c.cost[i][e] = m.expectedCost(s, a, e);
+        c.cost[i][e] = stepCost(m, s, a, e, options);
         for (const Outcome& o : m.stateTransition(s, a, e)) {
           auto it = std::find_if(next.begin(), next.end(),
                                  [&](const auto& p) { return p.first == o.index; });
@@ -168,27 +170,32 @@ class Backup {
 
 namespace detail {
 
-TaskPolicyPtr referencePbvi(const Momdp& m, const std::vector<StateId>& goal, int horizon,
+TaskPolicyPtr referencePbvi(const Momdp& m, const GoalSet& goal, int horizon,
                             const Belief& initial, const std::vector<StateId>& start_states,
                             const SynthesisOptions& options) {
   const int ns = m.numStates(), ne = m.numEnvs();
-  auto policy = std::make_shared<AlphaVectorPolicy>(
-      horizon, ns, goalMask(m, goal), options.reach_tolerance, options.value_tolerance);
-  for (StateId s = 0; s < ns; ++s)
-    policy->put(0, s, constantSet(ne, policy->isGoal(s) ? 1.0 : 0.0, m.idleAction()));
+  auto policy = std::make_shared<AlphaVectorPolicy>(horizon, ns, goal, options.reach_tolerance,
+                                                    options.value_tolerance);
+  for (StateId s = 0; s < ns; ++s) {
+    AlphaSet set = constantSet(ne, 0.0, m.idleAction());
+    set.reach.col(0) = goal.indicator(s);
+    policy->put(0, s, std::move(set));
+  }
   const Eigen::MatrixXd points = detail::collectBeliefPoints(
       m, initial, start_states, horizon, options.max_belief_points, options.belief_merge_distance);
-  const ModelCache cache = buildCache(m);
+  const ModelCache cache = buildCache(m, options);
   const Backup backup(m, cache, points, options.reach_tolerance, options.value_tolerance);
-  std::vector<bool> goal_mask(ns);
-  for (StateId s = 0; s < ns; ++s) goal_mask[s] = policy->isGoal(s);
-  const std::vector<int> dist = goalDistance(m, goal_mask);
+  const std::vector<int> dist = goalDistance(m, goal.sometimesMask());
+  const double idle_cost =
+      options.secondary == SecondaryObjective::kTime ? options.time_cost : 0.0;
   for (int h = 1; h <= horizon; ++h)
     for (StateId s = 0; s < ns; ++s) {
-      if (policy->isGoal(s))
+      if (goal.always(s))
         policy->put(h, s, constantSet(ne, 1.0, m.idleAction()));
       else if (dist[s] > h)  // G out of reach in h steps under any environment
-        policy->put(h, s, constantSet(ne, 0.0, m.idleAction()));
+        policy->put(h, s, missedSet(ne, h, idle_cost, m.idleAction()));
+      else if (goal.sometimes(s))
+        policy->put(h, s, withGoalComponents(backup.run(*policy, h, s), goal.indicator(s)));
       else
         policy->put(h, s, backup.run(*policy, h, s));
     }

@@ -8,11 +8,11 @@
 
 namespace dtpp::detail {
 
-TaskPolicyPtr referencePbvi(const Momdp& m, const std::vector<StateId>& goal, int horizon,
+TaskPolicyPtr referencePbvi(const Momdp& m, const GoalSet& goal, int horizon,
                             const Belief& initial, const std::vector<StateId>& start_states,
                             const SynthesisOptions& options);
 
-TaskPolicyPtr factoredPbvi(const Momdp& m, const std::vector<StateId>& goal, int horizon,
+TaskPolicyPtr factoredPbvi(const Momdp& m, const GoalSet& goal, int horizon,
                            const Belief& initial, const std::vector<StateId>& start_states,
                            const SynthesisOptions& options);
 

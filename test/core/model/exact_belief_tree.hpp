@@ -3,6 +3,9 @@
 // independently of the library's solvers (it reads only the raw model distributions). Memoized on
 // (steps to go, state, belief rounded to 1e-10); practical for 1-3 uncertain cells and short
 // horizons. Used by tests and the benchmark as ground truth for PBVI.
+//
+// Uncertain goals: G is a set of (s, e) pairs; at (h, s, b) the mass of the environments in which
+// s is a goal is reached (value (1, 0)), the rest goes on from b conditioned on the others.
 
 #include <cmath>
 #include <map>
@@ -15,12 +18,31 @@ namespace dtpp::test {
 
 class ExactBeliefTree {
  public:
-  ExactBeliefTree(const Momdp& m, std::vector<bool> goal, double tol = 1e-9)
-      : m_(m), goal_(std::move(goal)), tol_(tol) {}
+  ExactBeliefTree(const Momdp& m, const std::vector<bool>& goal, double tol = 1e-9)
+      : m_(m), tol_(tol) {
+    for (bool g : goal) goal_.push_back(std::vector<bool>(m.numEnvs(), g));
+  }
+  /// `goal[s][e]`: (s, e) in G. `time_cost` >= 0: every step costs that much, IDLE included (the
+  /// time objective), instead of the model's J.
+  ExactBeliefTree(const Momdp& m, std::vector<std::vector<bool>> goal, double tol,
+                  double time_cost)
+      : m_(m), goal_(std::move(goal)), tol_(tol), time_cost_(time_cost) {}
 
   /// (V_G, V_J) at (h steps to go, s, b).
   std::pair<double, double> value(int h, StateId s, const std::vector<double>& b) {
-    if (goal_[s]) return {1.0, 0.0};
+    double reached = 0.0;
+    bool all = true;
+    for (EnvId e = 0; e < m_.numEnvs(); ++e) {
+      if (goal_[s][e]) reached += b[e];
+      all = all && (goal_[s][e] || b[e] == 0.0);
+    }
+    if (all) return {1.0, 0.0};
+    if (reached > 0.0) {
+      std::vector<double> rest(b);
+      for (EnvId e = 0; e < m_.numEnvs(); ++e) rest[e] = goal_[s][e] ? 0.0 : b[e] / (1.0 - reached);
+      const auto [g, j] = value(h, s, rest);
+      return {reached + (1.0 - reached) * g, (1.0 - reached) * j};
+    }
     if (h == 0) return {0.0, 0.0};
     Key key{h, s, {}};
     for (double x : b) key.belief.push_back(std::llround(x * 1e10));
@@ -65,7 +87,7 @@ class ExactBeliefTree {
             auto& row = joint[sn.index];
             row.resize(static_cast<size_t>(ne) * no, 0.0);
             row[static_cast<size_t>(en.index) * no + o.index] += w;
-            cost += w * m_.cost(s, a, sn.index, o.index);
+            cost += w * (time_cost_ >= 0.0 ? time_cost_ : m_.cost(s, a, sn.index, o.index));
           }
     }
     double g = 0.0, j = -cost;
@@ -87,8 +109,9 @@ class ExactBeliefTree {
   }
 
   const Momdp& m_;
-  std::vector<bool> goal_;
+  std::vector<std::vector<bool>> goal_;
   double tol_;
+  double time_cost_ = -1.0;
   std::map<Key, std::pair<double, double>> memo_;
 };
 
