@@ -6,6 +6,9 @@
 // (ROS map frame). States are the non-obstacle cells in order of increasing y, then x. Uncertain
 // cell i is the i-th uncertain cell in the same order; environment e has bit i set when uncertain
 // cell i is blocked, and observation o has bit i set when cell i is observed blocked.
+// Uncertain goal candidates (tasks whose goal is uncertain) follow the uncertain cells in the
+// environment: bit N_u + j set when candidate j is a real goal (observed as one, for o). They never
+// block and never flip; only the tasks that list them read their bits.
 
 #include <string>
 #include <vector>
@@ -49,14 +52,32 @@ struct GridModelParams {
   int flip_guard_distance = 2;
   /// Cost J of every action except IDLE.
   double move_cost = 1.0;
-  /// Largest N_u the builder accepts (|E| = 2^N_u grows the tables exponentially).
+  /// Largest N_u + N_g (uncertain cells plus goal candidates) the builder accepts (|E| = 2^(N_u +
+  /// N_g) grows the tables exponentially).
   int max_uncertain_cells = 6;
+  /// Probability that the observation of a goal candidate is correct, by Manhattan distance (as
+  /// accuracy_by_distance). The default sees a candidate only when standing on it.
+  std::vector<double> goal_accuracy_by_distance = {1.0};
+  double goal_accuracy_beyond = 0.5;
 
   /// Accuracy at Manhattan distance d.
   double accuracy(int d) const {
     return d < static_cast<int>(accuracy_by_distance.size()) ? accuracy_by_distance[d]
                                                              : accuracy_beyond;
   }
+  /// Goal-candidate accuracy at Manhattan distance d.
+  double goalAccuracy(int d) const {
+    return d < static_cast<int>(goal_accuracy_by_distance.size()) ? goal_accuracy_by_distance[d]
+                                                                  : goal_accuracy_beyond;
+  }
+};
+
+/// A cell that may or may not be a task's real goal (an environment component like an uncertain
+/// cell, but it never blocks and never flips).
+struct GoalCandidate {
+  Cell cell;
+  double prior = 0.5;  ///< Prior probability that the cell is a real goal.
+  bool truth = false;  ///< Whether it is (used by the world simulation, never by planners).
 };
 
 class GridWorld {
@@ -85,8 +106,18 @@ class GridWorld {
   double priorBlocked(int i) const { return priors_[i]; }
   /// True initial state of uncertain cell i (used by the world simulation, never by planners).
   bool trulyBlocked(int i) const { return truth_[i]; }
-  /// Environment index of the true initial state.
+  /// Environment index of the true initial state (goal candidates included).
   EnvId trueEnv() const;
+
+  /// Replaces the goal candidates; each must be a free cell (not an obstacle, not uncertain).
+  /// Throws ModelError otherwise.
+  void setGoalCandidates(std::vector<GoalCandidate> candidates);
+  int numGoalCandidates() const { return static_cast<int>(goal_candidates_.size()); }
+  const GoalCandidate& goalCandidate(int j) const { return goal_candidates_[j]; }
+  /// Environment bit of goal candidate j: N_u + j.
+  int goalBit(int j) const { return numUncertain() + j; }
+  /// N_u + N_g: the number of binary environment components (|E| = 2^that).
+  int numEnvComponents() const { return numUncertain() + numGoalCandidates(); }
 
  private:
   size_t index(const Cell& c) const { return static_cast<size_t>(c.y) * width_ + c.x; }
@@ -98,6 +129,7 @@ class GridWorld {
   std::vector<Cell> state_cells_, uncertain_cells_;
   std::vector<double> priors_;
   std::vector<bool> truth_;
+  std::vector<GoalCandidate> goal_candidates_;
 };
 
 inline bool envBlocked(EnvId e, int i) {

@@ -40,6 +40,8 @@ struct PlannerParams {
   double candidate_threshold = 0.0;  ///< Agents with V_G <= threshold are not candidates.
   int max_candidates = 8;            ///< Cap on |J_k|.
   int max_belief_points = 64;        ///< PBVI belief points.
+  /// Default secondary objective of the scenario's tasks (a task's `secondary` overrides it).
+  SecondaryObjective secondary = SecondaryObjective::kMoves;
 };
 
 struct Scenario {

@@ -11,11 +11,16 @@ namespace dtpp {
 
 struct TaskSpec {
   TaskId id = 0;
-  std::vector<Cell> goal;           ///< Goal set G.
+  std::vector<Cell> goal;           ///< Certain goal cells (in G in every environment).
+  /// Uncertain goal candidates (indices into GridWorld::goalCandidate): (cell, e) is in G when
+  /// candidate j is a real goal in e. `goal` may be empty when there are candidates.
+  std::vector<int> goal_candidates;
   Time t0 = 0;                      ///< First step at which the task exists.
   Time tf = 0;                      ///< Deadline: the reward is collected at tf.
   std::vector<double> reward;       ///< [r_0, r_1, ...]: reward for 0, 1, ... arrivals.
   std::vector<AgentId> candidates;  ///< Candidate set J; empty means every agent.
+  /// What V_J counts (moves, or steps before arrival).
+  SecondaryObjective secondary = SecondaryObjective::kMoves;
 
   /// Horizon of the task's policy: tf - t0 actions.
   int horizon() const { return tf - t0; }

@@ -60,7 +60,16 @@ EnvId GridWorld::trueEnv() const {
   EnvId e = 0;
   for (int i = 0; i < numUncertain(); ++i)
     if (truth_[i]) e |= (1 << i);
+  for (int j = 0; j < numGoalCandidates(); ++j)
+    if (goal_candidates_[j].truth) e |= (1 << goalBit(j));
   return e;
+}
+
+void GridWorld::setGoalCandidates(std::vector<GoalCandidate> candidates) {
+  for (const GoalCandidate& g : candidates)
+    if (stateOf(g.cell) < 0 || kind(g.cell) != CellKind::kFree || g.prior < 0.0 || g.prior > 1.0)
+      throw ModelError("GridWorld: a goal candidate must be a free cell with a prior in [0, 1]");
+  goal_candidates_ = std::move(candidates);
 }
 
 bool moveAllowed(const GridWorld& world, const Cell& from, ActionId a, EnvId e) {
@@ -124,18 +133,32 @@ Distribution observation(const GridWorld& w, const GridModelParams& p, StateId s
     }
     out.swap(grown);
   }
+  for (int j = 0; j < w.numGoalCandidates(); ++j) {
+    const int bit = w.goalBit(j);
+    const double acc = p.goalAccuracy(manhattanDistance(w.cellOf(s_next), w.goalCandidate(j).cell));
+    const int truth_bit = envBlocked(e, bit) ? (1 << bit) : 0;
+    Distribution grown;
+    for (const Outcome& o : out) {
+      if (acc > 0.0) grown.push_back({o.index | truth_bit, o.probability * acc});
+      if (acc < 1.0) grown.push_back({o.index | ((1 << bit) ^ truth_bit), o.probability * (1 - acc)});
+    }
+    out.swap(grown);
+  }
   return out;
 }
 
 void checkParams(const GridWorld& w, const GridModelParams& p) {
-  if (w.numUncertain() > p.max_uncertain_cells)
-    throw ModelError("grid MOMDP: " + std::to_string(w.numUncertain()) +
-                     " uncertain cells exceed model.max_uncertain_cells = " +
+  if (w.numEnvComponents() > p.max_uncertain_cells)
+    throw ModelError("grid MOMDP: " + std::to_string(w.numUncertain()) + " uncertain cells and " +
+                     std::to_string(w.numGoalCandidates()) +
+                     " goal candidates exceed model.max_uncertain_cells = " +
                      std::to_string(p.max_uncertain_cells));
   auto in01 = [](double v) { return v >= 0.0 && v <= 1.0; };
   bool ok = in01(p.move_failure_probability) && p.move_failure_probability < 1.0 &&
             in01(p.accuracy_beyond) && in01(p.flip_probability) && p.move_cost >= 0.0;
   for (double a : p.accuracy_by_distance) ok = ok && in01(a);
+  for (double a : p.goal_accuracy_by_distance) ok = ok && in01(a);
+  ok = ok && in01(p.goal_accuracy_beyond);
   if (!ok) throw ModelError("grid MOMDP: a probability parameter is outside [0, 1]");
 }
 
@@ -143,8 +166,7 @@ void checkParams(const GridWorld& w, const GridModelParams& p) {
 
 Momdp buildGridMomdp(const GridWorld& w, const GridModelParams& p) {
   checkParams(w, p);
-  const int nu = w.numUncertain();
-  const int num_envs = 1 << nu;
+  const int num_envs = 1 << w.numEnvComponents();
   Momdp m(w.numStates(), num_envs, grid_action::kCount, num_envs, grid_action::kIdle);
   // T_e depends on s only through the flippable cells: one table per mask.
   std::vector<std::vector<Distribution>> env_by_mask(num_envs);

@@ -123,7 +123,8 @@ GridModelParams parseModel(const YamlReader& scenario) {
   if (!scenario.has("model")) return p;
   const YamlReader m = scenario.child("model");
   m.expectMap({"move_failure_probability", "accuracy_by_distance", "accuracy_beyond",
-               "flip_probability", "flip_guard_distance", "move_cost", "max_uncertain_cells"});
+               "flip_probability", "flip_guard_distance", "move_cost", "max_uncertain_cells",
+               "goal_accuracy_by_distance", "goal_accuracy_beyond"});
   auto prob = [&](const char* key, double& out) {
     if (!m.has(key)) return;
     const YamlReader r = m.child(key);
@@ -135,12 +136,15 @@ GridModelParams parseModel(const YamlReader& scenario) {
     m.child("move_failure_probability").fail("must be below 1 (robots must be able to move)");
   prob("accuracy_beyond", p.accuracy_beyond);
   prob("flip_probability", p.flip_probability);
-  if (m.has("accuracy_by_distance")) {
-    const YamlReader r = m.child("accuracy_by_distance");
-    p.accuracy_by_distance = r.asDoubles();
-    for (size_t i = 0; i < p.accuracy_by_distance.size(); ++i)
-      requireProbability(r.item(i), p.accuracy_by_distance[i]);
-  }
+  prob("goal_accuracy_beyond", p.goal_accuracy_beyond);
+  auto accuracies = [&](const char* key, std::vector<double>& out) {
+    if (!m.has(key)) return;
+    const YamlReader r = m.child(key);
+    out = r.asDoubles();
+    for (size_t i = 0; i < out.size(); ++i) requireProbability(r.item(i), out[i]);
+  };
+  accuracies("accuracy_by_distance", p.accuracy_by_distance);
+  accuracies("goal_accuracy_by_distance", p.goal_accuracy_by_distance);
   p.flip_guard_distance = m.getInt("flip_guard_distance", p.flip_guard_distance);
   if (p.flip_guard_distance < 0) m.child("flip_guard_distance").fail("must be >= 0");
   p.move_cost = m.getDouble("move_cost", p.move_cost);
@@ -151,12 +155,27 @@ GridModelParams parseModel(const YamlReader& scenario) {
   return p;
 }
 
+SecondaryObjective parseSecondary(const YamlReader& r) {
+  const std::string v = r.asString();
+  if (v == "moves") return SecondaryObjective::kMoves;
+  if (v == "time") return SecondaryObjective::kTime;
+  r.fail("must be 'moves' or 'time'");
+}
+
+bool parseBool(const YamlReader& r) {
+  const std::string v = r.asString();
+  if (v == "true") return true;
+  if (v == "false") return false;
+  r.fail("must be true or false");
+}
+
 PlannerParams parsePlanner(const YamlReader& scenario) {
   PlannerParams p;
   if (!scenario.has("planner")) return p;
   const YamlReader r = scenario.child("planner");
   r.expectMap({"lookahead", "max_iterations", "damping", "candidate_threshold", "max_candidates",
-               "max_belief_points"});
+               "max_belief_points", "secondary"});
+  if (r.has("secondary")) p.secondary = parseSecondary(r.child("secondary"));
   auto positive = [&](const char* key, int& out, int lo, int hi) {
     out = r.getInt(key, out);
     if (out < lo || out > hi)
@@ -229,28 +248,57 @@ std::vector<double> parseReward(const YamlReader& r) {
   return reward;
 }
 
-std::vector<TaskSpec> parseTasks(const YamlReader& scenario, const GridWorld& w,
-                                 const std::vector<AgentSpec>& agents) {
+// A goal entry is a cell [x, y] (a certain goal) or {cell, prior, truth} (an uncertain goal
+// candidate, appended to `candidates`, the scenario's environment components after the cells).
+void parseGoal(const YamlReader& goal, const GridWorld& w, TaskSpec& task,
+               std::vector<GoalCandidate>& candidates) {
+  goal.expectSequence();
+  if (goal.size() == 0) goal.fail("the goal set needs at least one cell");
+  std::vector<Cell> seen;
+  for (size_t g = 0; g < goal.size(); ++g) {
+    const YamlReader item = goal.item(g);
+    if (!item.node().IsMap()) {
+      const Cell c = parseFreeCell(item, w, true);
+      if (std::find(seen.begin(), seen.end(), c) != seen.end())
+        item.fail("duplicate goal cell " + cellText(c));
+      seen.push_back(c);
+      task.goal.push_back(c);
+      continue;
+    }
+    item.expectMap({"cell", "prior", "truth"});
+    GoalCandidate cand;
+    cand.cell = parseFreeCell(item.child("cell"), w, false);
+    if (std::find(seen.begin(), seen.end(), cand.cell) != seen.end())
+      item.child("cell").fail("duplicate goal cell " + cellText(cand.cell));
+    seen.push_back(cand.cell);
+    const YamlReader prior = item.child("prior");
+    cand.prior = prior.asDouble();
+    requireProbability(prior, cand.prior);
+    cand.truth = parseBool(item.child("truth"));
+    if (candidates.size() >= 30) item.fail("more than 30 goal candidates in the scenario");
+    task.goal_candidates.push_back(static_cast<int>(candidates.size()));
+    candidates.push_back(cand);
+  }
+}
+
+std::vector<TaskSpec> parseTasks(const YamlReader& scenario, GridWorld& w,
+                                 const std::vector<AgentSpec>& agents,
+                                 SecondaryObjective default_secondary) {
   std::vector<TaskSpec> tasks;
   if (!scenario.has("tasks")) return tasks;
   const YamlReader list = scenario.child("tasks");
   list.expectSequence();
   std::set<TaskId> ids;
+  std::vector<GoalCandidate> candidates;
   for (size_t i = 0; i < list.size(); ++i) {
     const YamlReader t = list.item(i);
-    t.expectMap({"id", "goal", "t0", "tf", "reward", "candidates"});
+    t.expectMap({"id", "goal", "t0", "tf", "reward", "candidates", "secondary"});
     TaskSpec task;
+    task.secondary =
+        t.has("secondary") ? parseSecondary(t.child("secondary")) : default_secondary;
     task.id = t.child("id").asInt();
     if (!ids.insert(task.id).second) t.child("id").fail("duplicate task id");
-    const YamlReader goal = t.child("goal");
-    goal.expectSequence();
-    if (goal.size() == 0) goal.fail("the goal set needs at least one cell");
-    for (size_t g = 0; g < goal.size(); ++g) {
-      const Cell c = parseFreeCell(goal.item(g), w, true);
-      if (std::find(task.goal.begin(), task.goal.end(), c) != task.goal.end())
-        goal.item(g).fail("duplicate goal cell " + cellText(c));
-      task.goal.push_back(c);
-    }
+    parseGoal(t.child("goal"), w, task, candidates);
     task.t0 = t.getInt("t0", 0);
     if (task.t0 < 0) t.child("t0").fail("must be >= 0");
     task.tf = t.child("tf").asInt();
@@ -262,6 +310,7 @@ std::vector<TaskSpec> parseTasks(const YamlReader& scenario, const GridWorld& w,
     tasks.push_back(task);
   }
   std::sort(tasks.begin(), tasks.end(), [](auto& x, auto& y) { return x.id < y.id; });
+  w.setGoalCandidates(std::move(candidates));
   return tasks;
 }
 
@@ -321,7 +370,13 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source_n
               std::to_string(s.model.max_uncertain_cells));
   s.planner = parsePlanner(r);
   s.agents = parseAgents(r, s.world);
-  s.tasks = parseTasks(r, s.world, s.agents);
+  s.tasks = parseTasks(r, s.world, s.agents, s.planner.secondary);
+  if (s.world.numEnvComponents() > s.model.max_uncertain_cells)
+    r.child("tasks").fail("has " + std::to_string(s.world.numGoalCandidates()) +
+                          " uncertain goal candidates; with " +
+                          std::to_string(s.world.numUncertain()) +
+                          " uncertain cells that exceeds model.max_uncertain_cells = " +
+                          std::to_string(s.model.max_uncertain_cells));
   if (r.has("task_generator"))
     s.task_generator = parseGenerator(r.child("task_generator"), s.agents);
   return s;
