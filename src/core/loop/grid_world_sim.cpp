@@ -16,6 +16,14 @@ ObsId GridWorldSim::observe(const Cell& at) {
     const bool correct = rng_.bernoulli(params_.accuracy(manhattanDistance(at, world_.uncertainCell(i))));
     if (blocked == correct) o |= (1 << i);
   }
+  // Goal candidates after the cells (no draw when there are none: old runs keep their stream).
+  for (int j = 0; j < world_.numGoalCandidates(); ++j) {
+    const int bit = world_.goalBit(j);
+    const bool real = envBlocked(env_, bit);
+    const bool correct =
+        rng_.bernoulli(params_.goalAccuracy(manhattanDistance(at, world_.goalCandidate(j).cell)));
+    if (real == correct) o |= (1 << bit);
+  }
   return o;
 }
 

@@ -20,16 +20,23 @@ TaskBook::TaskBook(const Scenario& scenario, PolicyLibrary& library)
 }
 
 void TaskBook::recordArrivals(ActiveTask& active, const std::map<AgentId, Cell>& cells) {
-  for (const auto& [id, cell] : cells)
-    if (active.task.isCandidate(id) &&
-        std::find(active.task.goal.begin(), active.task.goal.end(), cell) != active.task.goal.end())
-      active.arrived.insert(id);
+  const GridWorld& w = scenario_.world;
+  for (const auto& [id, cell] : cells) {
+    if (!active.task.isCandidate(id)) continue;
+    bool real = std::find(active.task.goal.begin(), active.task.goal.end(), cell) !=
+                active.task.goal.end();
+    // An uncertain goal pays only where it truly is (candidates never flip).
+    for (int j : active.task.goal_candidates)
+      real = real || (j >= 0 && j < w.numGoalCandidates() && w.goalCandidate(j).cell == cell &&
+                      w.goalCandidate(j).truth);
+    if (real) active.arrived.insert(id);
+  }
 }
 
 void TaskBook::add(const TaskSpec& task, Time now, const std::map<AgentId, Cell>& cells) {
   if (!seen_.insert(task.id).second)
     throw std::invalid_argument("TaskBook: duplicate task id " + std::to_string(task.id));
-  ActiveTask active{task, library_.policy(task.goal, task.horizon()), {}};
+  ActiveTask active{task, library_.policy(task), {}};
   if (now >= task.t0) recordArrivals(active, cells);
   tasks_.emplace(task.id, std::move(active));
 }

@@ -123,6 +123,29 @@ scenario("goal_outside", S(tasks=task(goal="[[60, 2]]")), "tasks[0].goal[0]")
 scenario("goal_obstacle", S(tasks=task(goal="[[1, 1]]")), "tasks[0].goal[0]")
 scenario("goal_duplicate", S(tasks=task(goal="[[6, 2], [6, 2]]")), "tasks[0].goal[1]")
 scenario("goal_not_cell", S(tasks=task(goal="[[6]]")), "tasks[0].goal[0]")
+# Uncertain goal candidates ({cell, prior, truth} goal entries) and the secondary objective.
+scenario("goal_candidate_prior_high",
+         S(tasks=task(goal="[{cell: [0, 2], prior: 1.5, truth: true}]")), "tasks[0].goal[0].prior")
+scenario("goal_candidate_no_truth", S(tasks=task(goal="[{cell: [0, 2], prior: 0.5}]")),
+         "tasks[0].goal[0].truth")
+scenario("goal_candidate_truth_text",
+         S(tasks=task(goal="[{cell: [0, 2], prior: 0.5, truth: maybe}]")), "tasks[0].goal[0].truth")
+scenario("goal_candidate_on_uncertain",
+         S(tasks=task(goal="[{cell: [3, 3], prior: 0.5, truth: true}]")), "tasks[0].goal[0].cell")
+scenario("goal_candidate_unknown_field",
+         S(tasks=task(goal="[{cell: [0, 2], prior: 0.5, truth: true, weight: 2}]")),
+         "tasks[0].goal[0].weight")
+scenario("goal_candidate_duplicate",
+         S(tasks=task(goal="[[0, 2], {cell: [0, 2], prior: 0.5, truth: true}]")),
+         "tasks[0].goal[1].cell")
+scenario("goal_candidates_over_limit",
+         S(tasks=task(goal="[" + ", ".join(f"{{cell: [{x}, 0], prior: 0.5, truth: false}}"
+                                           for x in range(5)) + "]")),
+         "uncertain goal candidates")
+scenario("task_secondary_bad", S(tasks=task(secondary="fast")), "tasks[0].secondary")
+scenario("planner_secondary_bad", S(planner="{secondary: distance}"), "planner.secondary")
+scenario("model_goal_accuracy_high", S(model="{goal_accuracy_by_distance: [1, 1.5]}"),
+         "model.goal_accuracy_by_distance[1]")
 scenario("reward_empty", S(tasks=task(reward="[]")), "tasks[0].reward")
 scenario("reward_string", S(tasks=task(reward="[0, lots]")), "tasks[0].reward[1]")
 scenario("reward_nan", S(tasks=task(reward="[0, .nan]")), "tasks[0].reward[1]")

@@ -6,6 +6,7 @@
 // decentralized team builds the same library.
 
 #include <map>
+#include <tuple>
 #include <vector>
 
 #include "dtpp/core/scenario.hpp"
@@ -21,6 +22,9 @@ class PolicyLibrary {
   /// Policy for `goal` covering at least `horizon` steps to go. A request with a longer horizon
   /// than the stored policy synthesizes a new one (levels up to the old horizon are identical).
   TaskPolicyPtr policy(const std::vector<Cell>& goal, int horizon);
+  /// Policy of `task` (its goal cells, goal candidates and secondary objective) covering at least
+  /// its horizon; a task with certain goals and the library's objective shares policy(goal, h).
+  TaskPolicyPtr policy(const TaskSpec& task);
 
   int synthesized() const { return synthesized_; }
   double synthesisSeconds() const { return synthesis_seconds_; }
@@ -31,6 +35,8 @@ class PolicyLibrary {
   SynthesisOptions options_;
   Belief prior_;
   std::map<std::vector<Cell>, TaskPolicyPtr> cache_;
+  /// Tasks with goal candidates or another objective: (goal cells, candidates, objective).
+  std::map<std::tuple<std::vector<Cell>, std::vector<int>, int>, TaskPolicyPtr> task_cache_;
   int synthesized_ = 0;
   double synthesis_seconds_ = 0.0;
 };
