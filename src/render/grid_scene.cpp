@@ -179,13 +179,17 @@ Scene buildGridScene(const GridSceneState& st, const SceneStyle& style) {
   for (const TaskView& task : st.tasks) {
     int k = 0;
     for (const Cell& c : task.goal) {
+      const float p = k < static_cast<int>(task.goal_belief.size())
+                          ? static_cast<float>(std::clamp(task.goal_belief[k], 0.0, 1.0))
+                          : 1.0f;
       SceneMarker tint = marker("goal_tiles", task.id * 1000 + k, MarkerType::kCube);
       tint.position = cellCenter(c, cs, 0.004 * cs);
       tint.scale = {0.96 * cs, 0.96 * cs, 0.006 * cs};
-      tint.color = SceneColors::goal().withAlpha(0.32f);
+      tint.color = SceneColors::goal().withAlpha(0.32f * p);
       out.push_back(tint);
       out.push_back(pentagon("goals", task.id * 1000 + k, cellCenter(c, cs, 0.004 * cs), 0.3 * cs,
-                             0.06 * cs, SceneColors::goal()));
+                             0.06 * cs,
+                             p < 1.0f ? SceneColors::goal().withAlpha(p) : SceneColors::goal()));
       ++k;
     }
     if (style.goal_labels && !task.goal.empty()) {

@@ -151,8 +151,16 @@ GridSceneState initialSceneState(const Scenario& scenario) {
     rv.position = cellCenter(a.start, scenario.cell_size).head<2>();
     st.robots.push_back(rv);
   }
-  for (const TaskSpec& t : scenario.tasks)
-    if (t.activeAt(0)) st.tasks.push_back({t.id, t.goal, t.tf});
+  for (const TaskSpec& t : scenario.tasks) {
+    if (!t.activeAt(0)) continue;
+    TaskView tv{t.id, t.goal, t.tf, std::vector<double>(t.goal.size(), 1.0)};
+    // Uncertain goal candidates at their prior (opacity = belief that the goal is there).
+    for (int j : t.goal_candidates) {
+      tv.goal.push_back(scenario.world.goalCandidate(j).cell);
+      tv.goal_belief.push_back(scenario.world.goalCandidate(j).prior);
+    }
+    st.tasks.push_back(std::move(tv));
+  }
   return st;
 }
 

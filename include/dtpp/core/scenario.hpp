@@ -30,6 +30,8 @@ struct TaskGeneratorSpec {
   std::vector<AgentId> candidates;  ///< Empty: every agent.
   int goal_size = 1;                ///< Cells per goal set (a square-ish patch of free cells).
   std::uint64_t seed = 1;
+  /// Secondary objective of the generated tasks (the scenario's planner.secondary).
+  SecondaryObjective secondary = SecondaryObjective::kMoves;
 };
 
 /// Planner settings shared by the offline loop and the planner nodes.

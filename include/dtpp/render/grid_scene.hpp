@@ -41,6 +41,9 @@ struct TaskView {
   TaskId id = 0;
   std::vector<Cell> goal;
   int time_left = 0;  ///< tf - t.
+  /// P(real goal) per goal cell, drawn as the goal's opacity (uncertain goal candidates); empty
+  /// or shorter than `goal`: 1 for the rest.
+  std::vector<double> goal_belief;
 };
 
 struct GridSceneState {

@@ -34,6 +34,7 @@ std::vector<TaskSpec> TaskGenerator::generate(Time t, int alive) {
     task.goal = goalPatch(free_cells_[rng_.uniformInt(0, static_cast<int>(free_cells_.size()) - 1)]);
     task.reward = spec_.reward;
     task.candidates = spec_.candidates;
+    task.secondary = spec_.secondary;
     out.push_back(task);
   }
   return out;

@@ -379,6 +379,7 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source_n
                           std::to_string(s.model.max_uncertain_cells));
   if (r.has("task_generator"))
     s.task_generator = parseGenerator(r.child("task_generator"), s.agents);
+  if (s.task_generator) s.task_generator->secondary = s.planner.secondary;
   return s;
 }
 
