@@ -11,7 +11,7 @@ namespace dtpp {
 
 struct TaskSpec {
   TaskId id = 0;
-  std::vector<Cell> goal;           ///< Certain goal cells (in G in every environment).
+  std::vector<Cell> goal;  ///< Certain goal cells (in G in every environment).
   /// Uncertain goal candidates (indices into GridWorld::goalCandidate): (cell, e) is in G when
   /// candidate j is a real goal in e. `goal` may be empty when there are candidates.
   std::vector<int> goal_candidates;

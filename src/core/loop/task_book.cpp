@@ -23,8 +23,8 @@ void TaskBook::recordArrivals(ActiveTask& active, const std::map<AgentId, Cell>&
   const GridWorld& w = scenario_.world;
   for (const auto& [id, cell] : cells) {
     if (!active.task.isCandidate(id)) continue;
-    bool real = std::find(active.task.goal.begin(), active.task.goal.end(), cell) !=
-                active.task.goal.end();
+    bool real =
+        std::find(active.task.goal.begin(), active.task.goal.end(), cell) != active.task.goal.end();
     // An uncertain goal pays only where it truly is (candidates never flip).
     for (int j : active.task.goal_candidates)
       real = real || (j >= 0 && j < w.numGoalCandidates() && w.goalCandidate(j).cell == cell &&

@@ -88,8 +88,7 @@ inline AlphaSet missedSet(int ne, int h, double step_cost, ActionId idle) {
 
 class AlphaVectorPolicy : public TaskPolicy {
  public:
-  AlphaVectorPolicy(int horizon, int num_states, GoalSet goal, double tol,
-                    double value_tol)
+  AlphaVectorPolicy(int horizon, int num_states, GoalSet goal, double tol, double value_tol)
       : horizon_(horizon),
         num_states_(num_states),
         goal_(std::move(goal)),

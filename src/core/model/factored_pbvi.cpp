@@ -12,8 +12,8 @@
 
 namespace dtpp::detail {
 
-TaskPolicyPtr factoredPbvi(const Momdp& m, const GoalSet& goal, int horizon,
-                           const Belief& initial, const std::vector<StateId>& start_states,
+TaskPolicyPtr factoredPbvi(const Momdp& m, const GoalSet& goal, int horizon, const Belief& initial,
+                           const std::vector<StateId>& start_states,
                            const SynthesisOptions& options) {
   const int ns = m.numStates(), ne = m.numEnvs();
   auto policy = std::make_shared<AlphaVectorPolicy>(horizon, ns, goal, options.reach_tolerance,
@@ -44,9 +44,9 @@ TaskPolicyPtr factoredPbvi(const Momdp& m, const GoalSet& goal, int horizon,
   for (int h = 1; h <= horizon; ++h) {
     // Under the time objective a missed state still pays every step: one set per h.
     const auto missed_h =
-        timed ? std::make_shared<const AlphaSet>(
-                    missedSet(ne, h, options.time_cost, m.idleAction()))
-              : missed;
+        timed
+            ? std::make_shared<const AlphaSet>(missedSet(ne, h, options.time_cost, m.idleAction()))
+            : missed;
     parallelFor(ns, threads, 16, [&](int s) {
       if (goal.always(s)) {
         policy->share(h, s, reached);

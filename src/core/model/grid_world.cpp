@@ -140,7 +140,8 @@ Distribution observation(const GridWorld& w, const GridModelParams& p, StateId s
     Distribution grown;
     for (const Outcome& o : out) {
       if (acc > 0.0) grown.push_back({o.index | truth_bit, o.probability * acc});
-      if (acc < 1.0) grown.push_back({o.index | ((1 << bit) ^ truth_bit), o.probability * (1 - acc)});
+      if (acc < 1.0)
+        grown.push_back({o.index | ((1 << bit) ^ truth_bit), o.probability * (1 - acc)});
     }
     out.swap(grown);
   }

@@ -21,8 +21,8 @@ using detail::AlphaSet;
 using detail::AlphaVectorPolicy;
 using detail::constantSet;
 using detail::missedSet;
-using detail::withGoalComponents;
 using detail::selectPair;
+using detail::withGoalComponents;
 
 // Model pieces reused across all backups of one solve.
 struct ModelCache {
@@ -170,8 +170,8 @@ class Backup {
 
 namespace detail {
 
-TaskPolicyPtr referencePbvi(const Momdp& m, const GoalSet& goal, int horizon,
-                            const Belief& initial, const std::vector<StateId>& start_states,
+TaskPolicyPtr referencePbvi(const Momdp& m, const GoalSet& goal, int horizon, const Belief& initial,
+                            const std::vector<StateId>& start_states,
                             const SynthesisOptions& options) {
   const int ns = m.numStates(), ne = m.numEnvs();
   auto policy = std::make_shared<AlphaVectorPolicy>(horizon, ns, goal, options.reach_tolerance,
@@ -186,8 +186,7 @@ TaskPolicyPtr referencePbvi(const Momdp& m, const GoalSet& goal, int horizon,
   const ModelCache cache = buildCache(m, options);
   const Backup backup(m, cache, points, options.reach_tolerance, options.value_tolerance);
   const std::vector<int> dist = goalDistance(m, goal.sometimesMask());
-  const double idle_cost =
-      options.secondary == SecondaryObjective::kTime ? options.time_cost : 0.0;
+  const double idle_cost = options.secondary == SecondaryObjective::kTime ? options.time_cost : 0.0;
   for (int h = 1; h <= horizon; ++h)
     for (StateId s = 0; s < ns; ++s) {
       if (goal.always(s))

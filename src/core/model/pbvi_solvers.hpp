@@ -8,12 +8,12 @@
 
 namespace dtpp::detail {
 
-TaskPolicyPtr referencePbvi(const Momdp& m, const GoalSet& goal, int horizon,
-                            const Belief& initial, const std::vector<StateId>& start_states,
+TaskPolicyPtr referencePbvi(const Momdp& m, const GoalSet& goal, int horizon, const Belief& initial,
+                            const std::vector<StateId>& start_states,
                             const SynthesisOptions& options);
 
-TaskPolicyPtr factoredPbvi(const Momdp& m, const GoalSet& goal, int horizon,
-                           const Belief& initial, const std::vector<StateId>& start_states,
+TaskPolicyPtr factoredPbvi(const Momdp& m, const GoalSet& goal, int horizon, const Belief& initial,
+                           const std::vector<StateId>& start_states,
                            const SynthesisOptions& options);
 
 }  // namespace dtpp::detail

@@ -294,8 +294,7 @@ std::vector<TaskSpec> parseTasks(const YamlReader& scenario, GridWorld& w,
     const YamlReader t = list.item(i);
     t.expectMap({"id", "goal", "t0", "tf", "reward", "candidates", "secondary"});
     TaskSpec task;
-    task.secondary =
-        t.has("secondary") ? parseSecondary(t.child("secondary")) : default_secondary;
+    task.secondary = t.has("secondary") ? parseSecondary(t.child("secondary")) : default_secondary;
     task.id = t.child("id").asInt();
     if (!ids.insert(task.id).second) t.child("id").fail("duplicate task id");
     parseGoal(t.child("goal"), w, task, candidates);

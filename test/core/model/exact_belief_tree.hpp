@@ -24,8 +24,7 @@ class ExactBeliefTree {
   }
   /// `goal[s][e]`: (s, e) in G. `time_cost` >= 0: every step costs that much, IDLE included (the
   /// time objective), instead of the model's J.
-  ExactBeliefTree(const Momdp& m, std::vector<std::vector<bool>> goal, double tol,
-                  double time_cost)
+  ExactBeliefTree(const Momdp& m, std::vector<std::vector<bool>> goal, double tol, double time_cost)
       : m_(m), goal_(std::move(goal)), tol_(tol), time_cost_(time_cost) {}
 
   /// (V_G, V_J) at (h steps to go, s, b).

@@ -65,8 +65,8 @@ GridModelParams noisyGoals() {
 
 // One uncertain cell on the short way to the far candidate, two candidates: 8 environments.
 GoalInstance oneCellTwoCandidates(int horizon = 6) {
-  return GoalInstance({".....", ".#u#.", "....."}, {{{0, 2}, 0.5, false}, {{4, 2}, 0.6, true}},
-                      {}, horizon, noisyGoals());
+  return GoalInstance({".....", ".#u#.", "....."}, {{{0, 2}, 0.5, false}, {{4, 2}, 0.6, true}}, {},
+                      horizon, noisyGoals());
 }
 
 void expectExact(const GoalInstance& in, SecondaryObjective secondary, PbviAlgorithm algorithm) {
@@ -95,8 +95,7 @@ TEST(UncertainGoal, ReferencePbviIsExactOnSmallInstances) {
   expectExact(oneCellTwoCandidates(), SecondaryObjective::kMoves, PbviAlgorithm::kReference);
 }
 TEST(UncertainGoal, MixedCertainAndUncertainGoalsAreExact) {
-  const GoalInstance in({"....", ".u#.", "...."}, {{{0, 2}, 0.3, true}}, {{3, 0}}, 5,
-                        noisyGoals());
+  const GoalInstance in({"....", ".u#.", "...."}, {{{0, 2}, 0.3, true}}, {{3, 0}}, 5, noisyGoals());
   expectExact(in, SecondaryObjective::kMoves, PbviAlgorithm::kFactored);
   expectExact(in, SecondaryObjective::kTime, PbviAlgorithm::kFactored);
 }
