@@ -30,6 +30,8 @@ struct TaskGeneratorSpec {
   std::vector<AgentId> candidates;  ///< Empty: every agent.
   int goal_size = 1;                ///< Cells per goal set (a square-ish patch of free cells).
   std::uint64_t seed = 1;
+  /// Secondary objective of the generated tasks (the scenario's planner.secondary).
+  SecondaryObjective secondary = SecondaryObjective::kMoves;
 };
 
 /// Planner settings shared by the offline loop and the planner nodes.
@@ -40,6 +42,8 @@ struct PlannerParams {
   double candidate_threshold = 0.0;  ///< Agents with V_G <= threshold are not candidates.
   int max_candidates = 8;            ///< Cap on |J_k|.
   int max_belief_points = 64;        ///< PBVI belief points.
+  /// Default secondary objective of the scenario's tasks (a task's `secondary` overrides it).
+  SecondaryObjective secondary = SecondaryObjective::kMoves;
 };
 
 struct Scenario {
