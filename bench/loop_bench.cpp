@@ -83,6 +83,7 @@ struct Setting {
   /// Every free cell at the generator's longest horizon: later episodes never synthesize.
   void warm(PolicyLibrary& lib) const {
     const int h = scenario.task_generator ? scenario.task_generator->horizon_max : 1;
+    lib.keepAll(true);  // a warm library keeps every policy
     for (StateId s = 0; s < scenario.world.numStates(); ++s)
       if (scenario.world.kind(scenario.world.cellOf(s)) == CellKind::kFree)
         lib.policy({scenario.world.cellOf(s)}, h);

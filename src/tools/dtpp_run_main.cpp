@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 1;
   bool no_local = false, quiet = false;
   std::uint64_t max_memory_mib = 4096;
+  int prefetch_steps = 0;
   app.add_option("--scenario", scenario_path, "scenario YAML file")->required();
   app.add_option("--steps", steps,
                  "steps to run (default: the last tf, or 100 with a task generator)")
@@ -51,12 +52,18 @@ int main(int argc, char** argv) {
                  "MiB one policy synthesis may need (estimated before it starts)")
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 30))
       ->capture_default_str();
+  app.add_option("--prefetch-steps", prefetch_steps,
+                 "synthesize the tasks of the next N steps on a worker thread (0: in the step); "
+                 "decisions do not change")
+      ->check(CLI::Range(0, 100000))
+      ->capture_default_str();
   if (const auto status = dtpp::tool::parseCommandLine(app, argc, argv, "dtpp_run")) return *status;
   return dtpp::tool::runGuarded("dtpp_run", [&] {
     const dtpp::Scenario sc = dtpp::loadScenario(scenario_path);
     dtpp::checkSynthesisBudget(sc, max_memory_mib << 20, "--max-memory");
     const dtpp::ScenarioModels models(sc);
     dtpp::PolicyLibrary library(models.planning, sc.world, dtpp::synthesisOptions(sc.planner));
+    if (prefetch_steps > 0) library.startWorker(prefetch_steps);
     dtpp::ClosedLoopOptions options;
     options.seed = seed;
     options.planner = dtpp::plannerOptions(sc.planner);
@@ -74,13 +81,26 @@ int main(int argc, char** argv) {
       if (auto line = progress.update(r.t, dtpp::ProgressMeter::Clock::now()))
         std::cerr << "dtpp_run: " << *line << std::endl;
     });
-    const nlohmann::json js = dtpp::summaryToJson(summary);
+    nlohmann::json js = dtpp::summaryToJson(summary);
+    js["policy_library"] = {{"synthesized", library.synthesized()},
+                            {"evicted", library.evicted()},
+                            {"peak_stored", library.peakStored()}};
     if (!summary_path.empty()) openOutput(summary_path, "--summary") << js.dump(2) << "\n";
     if (!quiet)
       std::cout << "steps " << summary.steps << "  reward " << summary.collected_reward << "  cost "
                 << summary.total_cost << "  pure reward " << summary.pure_reward << "  collisions "
                 << summary.vertex_collisions << " vertex, " << summary.swap_collisions
-                << " swap  tasks " << summary.tasks_paid << "/" << summary.tasks_seen << " paid\n";
+                << " swap  tasks " << summary.tasks_paid << "/" << summary.tasks_seen << " paid\n"
+                << "local resolution " << summary.local.calls << " calls, "
+                << summary.local.fallback_plans << " fallback plans, "
+                << summary.local.budget_exhausted << " at the node budget, largest component "
+                << (summary.local.component_sizes.empty()
+                        ? 0
+                        : summary.local.component_sizes.rbegin()->first)
+                << "  policies " << library.synthesized() << " synthesized ("
+                << library.synthesisSeconds() << " s in the step, " << library.fromWorker()
+                << " from the worker), " << library.evicted() << " evicted, at most "
+                << library.peakStored() << " stored\n";
     return 0;
   });
 }

@@ -23,7 +23,8 @@ TraceStep ClosedLoop::record(const std::map<AgentId, ActionId>* actions,
   for (const auto& [id, active] : state_.book().tasks()) {
     if (!active.task.activeAt(t)) continue;
     auto f = plan_.task_expected_reward.find(id);
-    r.tasks.push_back({active.task, {active.arrived.begin(), active.arrived.end()},
+    r.tasks.push_back({active.task,
+                       {active.arrived.begin(), active.arrived.end()},
                        f == plan_.task_expected_reward.end() ? 0.0 : f->second});
   }
   for (int i = 0; i < w.numUncertain(); ++i) {
@@ -48,6 +49,7 @@ TraceStep ClosedLoop::start() {
 TraceStep ClosedLoop::step() {
   // Execute (s' ~ T_s with the true e, deterministic moves), flip (team T_e), observe (O) in
   // robot-id order: the world's random stream is consumed in this fixed order.
+  summary_.local.add(plan_.local);
   StepOutcome outcome;
   std::vector<Cell> acted_from;
   for (const RobotDecision& d : plan_.robots) {

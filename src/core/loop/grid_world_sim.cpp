@@ -2,7 +2,8 @@
 
 namespace dtpp {
 
-GridWorldSim::GridWorldSim(const GridWorld& world, const GridModelParams& params, std::uint64_t seed)
+GridWorldSim::GridWorldSim(const GridWorld& world, const GridModelParams& params,
+                           std::uint64_t seed)
     : world_(world), params_(params), rng_(seed), env_(world.trueEnv()) {}
 
 Cell GridWorldSim::execute(const Cell& from, ActionId a) const {
@@ -13,7 +14,8 @@ ObsId GridWorldSim::observe(const Cell& at) {
   ObsId o = 0;
   for (int i = 0; i < world_.numUncertain(); ++i) {
     const bool blocked = envBlocked(env_, i);
-    const bool correct = rng_.bernoulli(params_.accuracy(manhattanDistance(at, world_.uncertainCell(i))));
+    const bool correct =
+        rng_.bernoulli(params_.accuracy(manhattanDistance(at, world_.uncertainCell(i))));
     if (blocked == correct) o |= (1 << i);
   }
   return o;

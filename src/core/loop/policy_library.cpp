@@ -2,29 +2,178 @@
 
 #include <algorithm>
 #include <chrono>
+#include <stdexcept>
 
 #include "dtpp/core/task_synthesis.hpp"
 
 namespace dtpp {
 
+namespace {
+
+std::vector<Cell> sortedKey(const std::vector<Cell>& goal) {
+  std::vector<Cell> key = goal;
+  std::sort(key.begin(), key.end());
+  return key;
+}
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
 PolicyLibrary::PolicyLibrary(const Momdp& planning_model, const GridWorld& world,
                              SynthesisOptions options)
     : model_(planning_model), world_(world), options_(options), prior_(priorBelief(world)) {}
 
-TaskPolicyPtr PolicyLibrary::policy(const std::vector<Cell>& goal, int horizon) {
-  std::vector<Cell> key = goal;
-  std::sort(key.begin(), key.end());
-  auto it = cache_.find(key);
-  if (it != cache_.end() && it->second->horizon() >= horizon) return it->second;
+PolicyLibrary::~PolicyLibrary() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+    jobs_.clear();  // queued jobs are abandoned (nobody waits once the library goes)
+  }
+  wake_.notify_all();
+  if (worker_.joinable()) worker_.join();
+}
+
+TaskPolicyPtr PolicyLibrary::synthesize(const std::vector<Cell>& key, int horizon) const {
   std::vector<StateId> states;
   for (const Cell& c : key) states.push_back(world_.stateOf(c));
+  return synthesizePolicy(model_, states, horizon, prior_, {}, options_);
+}
+
+void PolicyLibrary::store(const std::vector<Cell>& key, const TaskPolicyPtr& p) {
+  TaskPolicyPtr& slot = cache_[key];
+  if (!slot || slot->horizon() < p->horizon()) slot = p;
+  peak_stored_ = std::max(peak_stored_, static_cast<int>(cache_.size()));
+}
+
+TaskPolicyPtr PolicyLibrary::policy(const std::vector<Cell>& goal, int horizon) {
+  const std::vector<Cell> key = sortedKey(goal);
+  std::unique_lock<std::mutex> lock(mutex_);
   const auto t0 = std::chrono::steady_clock::now();
-  TaskPolicyPtr p = synthesizePolicy(model_, states, horizon, prior_, {}, options_);
-  synthesis_seconds_ +=
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // A prefetched goal is claimed first: its pending entry holds the worker's result (and so
+  // keeps it from eviction) until then.
+  auto pend = pending_.find(key);
+  if (pend != pending_.end() && pend->second.horizon >= horizon) {
+    std::shared_future<TaskPolicyPtr> result = pend->second.result;
+    pending_.erase(pend);
+    lock.unlock();
+    TaskPolicyPtr p = result.get();  // the step waits when the worker is late
+    lock.lock();
+    synthesis_seconds_ += secondsSince(t0);
+    if (cache_.count(key) == 0 || cache_[key] != p) {
+      ++new_policies_;
+      ++from_worker_;
+    }
+    store(key, p);
+    return p;
+  }
+  auto it = cache_.find(key);
+  if (it != cache_.end() && it->second->horizon() >= horizon) return it->second;
+  ++new_policies_;
+  lock.unlock();
+  TaskPolicyPtr p = synthesize(key, horizon);
+  lock.lock();
+  synthesis_seconds_ += secondsSince(t0);
   ++synthesized_;
-  cache_[key] = p;
+  store(key, p);
   return p;
+}
+
+void PolicyLibrary::startWorker(int lookahead_steps) {
+  if (lookahead_steps < 1) throw std::invalid_argument("PolicyLibrary: lookahead below 1");
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (worker_.joinable()) throw std::logic_error("PolicyLibrary: worker started twice");
+  lookahead_ = lookahead_steps;
+  worker_ = std::thread([this] { workerLoop(); });
+}
+
+void PolicyLibrary::prefetch(const std::vector<Cell>& goal, int horizon) {
+  std::vector<Cell> key = sortedKey(goal);
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!worker_.joinable()) return;
+  auto pend = pending_.find(key);
+  if (pend != pending_.end() && pend->second.horizon >= horizon) return;
+  auto it = cache_.find(key);
+  if (it != cache_.end() && it->second->horizon() >= horizon) {
+    // Stored: reserved (a ready result), so that eviction keeps it until the task claims it.
+    std::promise<TaskPolicyPtr> ready;
+    ready.set_value(it->second);
+    pending_[key] = {it->second->horizon(), ready.get_future().share()};
+    return;
+  }
+  Job job{key, horizon, {}};
+  pending_[key] = {horizon, job.result.get_future().share()};
+  jobs_.push_back(std::move(job));
+  wake_.notify_one();
+}
+
+void PolicyLibrary::workerLoop() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  for (;;) {
+    wake_.wait(lock, [this] { return stop_ || !jobs_.empty(); });
+    if (stop_) return;
+    Job job = std::move(jobs_.front());
+    jobs_.pop_front();
+    lock.unlock();
+    const auto t0 = std::chrono::steady_clock::now();
+    TaskPolicyPtr p = synthesize(job.key, job.horizon);
+    const double seconds = secondsSince(t0);
+    lock.lock();
+    worker_seconds_ += seconds;
+    ++synthesized_;
+    job.result.set_value(p);  // policy() stores it when the task claims it
+  }
+}
+
+int PolicyLibrary::evictUnused() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (keep_all_) return 0;
+  int n = 0;
+  for (auto it = cache_.begin(); it != cache_.end();) {
+    if (it->second.use_count() == 1) {
+      it = cache_.erase(it);
+      ++n;
+    } else {
+      ++it;
+    }
+  }
+  evicted_ += n;
+  return n;
+}
+
+int PolicyLibrary::synthesized() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return synthesized_;
+}
+double PolicyLibrary::synthesisSeconds() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return synthesis_seconds_;
+}
+double PolicyLibrary::workerSeconds() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return worker_seconds_;
+}
+int PolicyLibrary::newPolicies() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return new_policies_;
+}
+int PolicyLibrary::fromWorker() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return from_worker_;
+}
+int PolicyLibrary::evicted() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return evicted_;
+}
+int PolicyLibrary::stored() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return static_cast<int>(cache_.size());
+}
+int PolicyLibrary::peakStored() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return peak_stored_;
 }
 
 }  // namespace dtpp

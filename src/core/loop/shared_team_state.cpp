@@ -85,6 +85,33 @@ SharedTeamState& SharedTeamState::operator=(const SharedTeamState& o) {
 void SharedTeamState::begin() {
   t_ = 0;
   updateTasks(0);
+  prefetchAhead();
+}
+
+void SharedTeamState::prefetchAhead() const {
+  const int lookahead = library_->lookaheadSteps();
+  if (lookahead < 1) return;
+  std::vector<std::pair<Time, Time>> span;  // (t0, tf) of the tasks in the book
+  for (const auto& [id, a] : book_->tasks()) span.push_back({a.task.t0, a.task.tf});
+  std::optional<TaskGenerator> gen = generator_;  // a copy: the real one draws at its time
+  for (Time s = t_ + 1; s <= t_ + lookahead; ++s) {
+    span.erase(
+        std::remove_if(span.begin(), span.end(), [s](const auto& k) { return k.second <= s; }),
+        span.end());
+    std::vector<TaskSpec> coming;
+    for (const TaskSpec& k : book_scenario_->tasks)
+      if (k.t0 == s) coming.push_back(k);
+    for (const TaskSpec& k : coming) span.push_back({k.t0, k.tf});
+    if (gen) {
+      int n = 0;
+      for (const auto& k : span) n += k.first <= s && s < k.second;
+      for (const TaskSpec& k : gen->generate(s, n)) {
+        span.push_back({k.t0, k.tf});
+        coming.push_back(k);
+      }
+    }
+    for (const TaskSpec& k : coming) library_->prefetch(k.goal, k.horizon());
+  }
 }
 
 // TaskBook::update with the generator held here (so that restore() can replay it).
@@ -162,6 +189,7 @@ bool SharedTeamState::apply(const std::map<AgentId, RobotStepInput>& inputs,
   std::vector<CollectedReward> collected = book_->advance(t_, aliveCells());
   if (paid) paid->insert(paid->end(), collected.begin(), collected.end());
   updateTasks(t_);
+  prefetchAhead();
   return consistent;
 }
 
@@ -245,6 +273,7 @@ void SharedTeamState::restore(Time t, const std::map<AgentId, Cell>& cells,
   book_.emplace(*book);
   generator_.reset();
   if (generator) generator_.emplace(*generator);
+  prefetchAhead();
 }
 
 std::map<AgentId, Cell> SharedTeamState::aliveCells() const {

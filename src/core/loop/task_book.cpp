@@ -61,6 +61,7 @@ std::vector<CollectedReward> TaskBook::advance(Time t, const std::map<AgentId, C
       ++it;
     }
   }
+  if (!paid.empty()) library_.evictUnused();  // the policies of the goals no task needs now
   return paid;
 }
 

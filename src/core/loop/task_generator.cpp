@@ -31,7 +31,8 @@ std::vector<TaskSpec> TaskGenerator::generate(Time t, int alive) {
     task.id = next_id_++;
     task.t0 = t;
     task.tf = t + rng_.uniformInt(spec_.horizon_min, spec_.horizon_max);
-    task.goal = goalPatch(free_cells_[rng_.uniformInt(0, static_cast<int>(free_cells_.size()) - 1)]);
+    task.goal =
+        goalPatch(free_cells_[rng_.uniformInt(0, static_cast<int>(free_cells_.size()) - 1)]);
     task.reward = spec_.reward;
     task.candidates = spec_.candidates;
     out.push_back(task);

@@ -24,9 +24,8 @@ TeamBeliefUpdate updateTeamBelief(const Momdp& execution_model, const GridWorld&
   TeamBeliefUpdate result{b, true};
   std::vector<Cell> from;
   for (const RobotStepEvidence& ev : evidence) {
-    const BeliefUpdate u = conditionOnTransition(execution_model, result.posterior,
-                                                 world.stateOf(ev.from), ev.action,
-                                                 world.stateOf(ev.to));
+    const BeliefUpdate u = conditionOnTransition(
+        execution_model, result.posterior, world.stateOf(ev.from), ev.action, world.stateOf(ev.to));
     result.consistent = result.consistent && u.likelihood > 0.0;
     result.posterior = u.posterior;
     from.push_back(ev.from);

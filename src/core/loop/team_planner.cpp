@@ -12,10 +12,14 @@ namespace dtpp {
 
 const char* toString(AllocatorKind kind) {
   switch (kind) {
-    case AllocatorKind::kMaxSum: return "maxsum";
-    case AllocatorKind::kBoundedMaxSum: return "bounded";
-    case AllocatorKind::kExact: return "exact";
-    case AllocatorKind::kGreedy: return "greedy";
+    case AllocatorKind::kMaxSum:
+      return "maxsum";
+    case AllocatorKind::kBoundedMaxSum:
+      return "bounded";
+    case AllocatorKind::kExact:
+      return "exact";
+    case AllocatorKind::kGreedy:
+      return "greedy";
   }
   return "?";
 }
@@ -76,17 +80,21 @@ AllocationProblem TeamPlanner::allocationProblem(Time t, const std::map<AgentId,
 
 AllocationResult TeamPlanner::allocate(const AllocationProblem& problem) const {
   switch (options_.allocator) {
-    case AllocatorKind::kExact: return ExactSolver().solve(problem);
-    case AllocatorKind::kGreedy: return GreedySolver().solve(problem);
-    case AllocatorKind::kBoundedMaxSum: return BoundedMaxSumSolver().solve(problem).allocation;
-    case AllocatorKind::kMaxSum: break;
+    case AllocatorKind::kExact:
+      return ExactSolver().solve(problem);
+    case AllocatorKind::kGreedy:
+      return GreedySolver().solve(problem);
+    case AllocatorKind::kBoundedMaxSum:
+      return BoundedMaxSumSolver().solve(problem).allocation;
+    case AllocatorKind::kMaxSum:
+      break;
   }
   return MaxSumSolver(options_.max_sum).solve(problem);
 }
 
 ActionId TeamPlanner::policyAction(Time t, const Cell& cell, const Belief& b,
-                                  const std::map<TaskId, ActiveTask>& tasks,
-                                  const std::optional<TaskId>& commitment) const {
+                                   const std::map<TaskId, ActiveTask>& tasks,
+                                   const std::optional<TaskId>& commitment) const {
   if (!commitment) return model_.idleAction();
   const ActiveTask& a = tasks.at(*commitment);
   return a.policy->evaluate(a.task.tf - t, world_.stateOf(cell), b).action;
@@ -96,7 +104,8 @@ std::vector<ActionId> TeamPlanner::resolveComponent(Time t, const std::map<Agent
                                                     const Belief& b,
                                                     const std::map<TaskId, ActiveTask>& tasks,
                                                     const Assignment& assignment,
-                                                    const std::vector<AgentId>& members) const {
+                                                    const std::vector<AgentId>& members,
+                                                    LocalResolutionCounts* counts) const {
   auto commitmentOf = [&](AgentId id) -> std::optional<TaskId> {
     auto it = assignment.find(id);
     return it == assignment.end() ? std::nullopt : it->second;
@@ -120,7 +129,20 @@ std::vector<ActionId> TeamPlanner::resolveComponent(Time t, const std::map<Agent
     }
     robots.push_back(r);
   }
-  return resolver_.resolve(robots, b, options_.local).actions;
+  LocalResolutionResult r = resolver_.resolve(robots, b, options_.local);
+  if (counts) {
+    ++counts->calls;
+    counts->fallback_plans += r.stats.used_fallback_plan;
+    counts->budget_exhausted += r.status == LocalResolutionStatus::kBudgetExhausted;
+  }
+  return std::move(r.actions);
+}
+
+void LocalResolutionCounts::add(const LocalResolutionCounts& o) {
+  for (const auto& [size, n] : o.component_sizes) component_sizes[size] += n;
+  calls += o.calls;
+  fallback_plans += o.fallback_plans;
+  budget_exhausted += o.budget_exhausted;
 }
 
 std::vector<RobotDecision> TeamPlanner::act(Time t, const std::map<AgentId, Cell>& cells,
@@ -128,7 +150,7 @@ std::vector<RobotDecision> TeamPlanner::act(Time t, const std::map<AgentId, Cell
                                             const std::map<TaskId, ActiveTask>& tasks,
                                             const Assignment& assignment,
                                             std::vector<std::vector<AgentId>>* components,
-                                            int* local_calls) const {
+                                            int* local_calls, LocalResolutionCounts* counts) const {
   std::vector<AgentId> ids;
   std::vector<StateId> states;
   std::vector<RobotDecision> out;
@@ -144,8 +166,10 @@ std::vector<RobotDecision> TeamPlanner::act(Time t, const std::map<AgentId, Cell
     std::vector<AgentId> members;
     for (int i : group) members.push_back(ids[i]);
     if (components) components->push_back(members);
+    if (counts) ++counts->component_sizes[static_cast<int>(group.size())];
     if (group.size() < 2) continue;
-    const std::vector<ActionId> joint = resolveComponent(t, cells, b, tasks, assignment, members);
+    const std::vector<ActionId> joint =
+        resolveComponent(t, cells, b, tasks, assignment, members, counts);
     for (size_t k = 0; k < group.size(); ++k) out[group[k]].action = joint[k];
     if (local_calls) ++*local_calls;
   }
@@ -163,7 +187,7 @@ StepPlan TeamPlanner::plan(Time t, const std::map<AgentId, Cell>& cells, const B
     plan.expected_pure_reward += f;
   }
   plan.robots = act(t, cells, b, tasks, plan.allocation.assignment, &plan.components,
-                    &plan.local_resolution_calls);
+                    &plan.local_resolution_calls, &plan.local);
   return plan;
 }
 

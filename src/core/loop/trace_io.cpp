@@ -3,7 +3,9 @@
 namespace dtpp {
 
 namespace {
-nlohmann::json cellJson(const Cell& c) { return nlohmann::json::array({c.x, c.y}); }
+nlohmann::json cellJson(const Cell& c) {
+  return nlohmann::json::array({c.x, c.y});
+}
 
 template <typename T>
 nlohmann::json optionalJson(const std::optional<T>& v) {
@@ -48,6 +50,9 @@ nlohmann::json traceStepToJson(const TraceStep& step) {
 }
 
 nlohmann::json summaryToJson(const EpisodeSummary& s) {
+  nlohmann::json sizes = nlohmann::json::object();
+  for (const auto& [size, n] : s.local.component_sizes) sizes[std::to_string(size)] = n;
+  const int calls = s.local.calls;
   return {{"collected_reward", s.collected_reward},
           {"total_cost", s.total_cost},
           {"pure_reward", s.pure_reward},
@@ -55,7 +60,13 @@ nlohmann::json summaryToJson(const EpisodeSummary& s) {
           {"steps", s.steps},
           {"tasks_seen", s.tasks_seen},
           {"tasks_paid", s.tasks_paid},
-          {"expected_pure_reward", s.expected_pure_reward}};
+          {"expected_pure_reward", s.expected_pure_reward},
+          {"local_resolution",
+           {{"component_sizes", sizes},
+            {"calls", calls},
+            {"fallback_plans", s.local.fallback_plans},
+            {"budget_exhausted", s.local.budget_exhausted},
+            {"fallback_rate", calls ? double(s.local.fallback_plans) / calls : 0.0}}}};
 }
 
 }  // namespace dtpp

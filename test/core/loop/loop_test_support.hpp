@@ -62,6 +62,7 @@ struct LoopSetup {
   /// episode re-synthesizes (a longer horizon request would).
   void warmLibrary() {
     const int h = scenario.task_generator ? scenario.task_generator->horizon_max : 1;
+    library.keepAll(true);  // a warm library keeps every policy
     for (StateId s = 0; s < scenario.world.numStates(); ++s)
       if (scenario.world.kind(scenario.world.cellOf(s)) == CellKind::kFree)
         library.policy({scenario.world.cellOf(s)}, h);

@@ -25,6 +25,7 @@ struct EpisodeSummary {
   int tasks_seen = 0;
   int tasks_paid = 0;                        ///< tasks that reached tf with a positive reward
   std::vector<double> expected_pure_reward;  ///< per t
+  LocalResolutionCounts local;               ///< over the executed plans (t = 0 .. steps - 1)
 };
 
 struct ClosedLoopOptions {

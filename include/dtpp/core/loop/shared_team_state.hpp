@@ -99,6 +99,10 @@ class SharedTeamState {
 
  private:
   void updateTasks(Time t);
+  /// Announces to the library the scenario and generated tasks of steps t + 1 .. t + L (L = its
+  /// lookahead; nothing without a worker), replaying the generator on the task timeline as
+  /// restore() does: the worker synthesizes them while the team steps.
+  void prefetchAhead() const;
 
   std::shared_ptr<const Scenario> scenario_;       // generator seed mixed
   std::shared_ptr<const Scenario> book_scenario_;  // the same without generator (book's own)

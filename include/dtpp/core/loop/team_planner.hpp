@@ -40,14 +40,26 @@ struct RobotDecision {
   ActionId action = 0;
 };
 
+/// How local resolution went in one step (or summed over steps): components of Obtain_partition by
+/// size, and of the Loc_res calls (components of two or more robots) those whose plan is the
+/// prioritized fallback's and those whose exact search stopped at the node budget.
+struct LocalResolutionCounts {
+  std::map<int, int> component_sizes;  ///< robots per component -> components
+  int calls = 0;
+  int fallback_plans = 0;    ///< stats.used_fallback_plan
+  int budget_exhausted = 0;  ///< status == kBudgetExhausted
+  void add(const LocalResolutionCounts& other);
+};
+
 struct StepPlan {
-  std::vector<RobotDecision> robots;            ///< by robot id
-  AllocationProblem problem;                    ///< after candidate pruning
+  std::vector<RobotDecision> robots;  ///< by robot id
+  AllocationProblem problem;          ///< after candidate pruning
   AllocationResult allocation;
-  std::vector<std::vector<AgentId>> components;  ///< Obtain_partition, robot ids
+  std::vector<std::vector<AgentId>> components;   ///< Obtain_partition, robot ids
   std::map<TaskId, double> task_expected_reward;  ///< F_k at the chosen assignment
   double expected_pure_reward = 0.0;              ///< sum_k F_k
   int local_resolution_calls = 0;
+  LocalResolutionCounts local;
 };
 
 class TeamPlanner {
@@ -57,8 +69,8 @@ class TeamPlanner {
 
   /// The allocation problem at t: per task alive at t (t0 <= t < tf), the arrived candidates as
   /// certain arrivals and every other candidate with its V_G and V_J at (tf - t, s, b); pruned.
-  AllocationProblem allocationProblem(Time t, const std::map<AgentId, Cell>& cells,
-                                      const Belief& b, const std::map<TaskId, ActiveTask>& tasks) const;
+  AllocationProblem allocationProblem(Time t, const std::map<AgentId, Cell>& cells, const Belief& b,
+                                      const std::map<TaskId, ActiveTask>& tasks) const;
   /// Solves the problem with the configured allocator.
   AllocationResult allocate(const AllocationProblem& problem) const;
   /// Actions given an assignment: partition, policies, local resolution.
@@ -66,13 +78,15 @@ class TeamPlanner {
                                  const std::map<TaskId, ActiveTask>& tasks,
                                  const Assignment& assignment,
                                  std::vector<std::vector<AgentId>>* components = nullptr,
-                                 int* local_calls = nullptr) const;
+                                 int* local_calls = nullptr,
+                                 LocalResolutionCounts* counts = nullptr) const;
   /// Loc_res for one component (robot ids, ascending, at least two): the joint first action,
   /// index-aligned with `members`. What a component's host computes and shares.
   std::vector<ActionId> resolveComponent(Time t, const std::map<AgentId, Cell>& cells,
                                          const Belief& b, const std::map<TaskId, ActiveTask>& tasks,
                                          const Assignment& assignment,
-                                         const std::vector<AgentId>& members) const;
+                                         const std::vector<AgentId>& members,
+                                         LocalResolutionCounts* counts = nullptr) const;
   /// The policy action of one robot for its commitment (IDLE when uncommitted).
   ActionId policyAction(Time t, const Cell& cell, const Belief& b,
                         const std::map<TaskId, ActiveTask>& tasks,
