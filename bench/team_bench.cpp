@@ -434,7 +434,8 @@ struct TeamSetup {
   int steps = 0;
   std::uint64_t seed = 1;
   int child_timeout_s = 1800;
-  bool auth = false;  // sign and check every message with a team key (issue 13)
+  bool auth = false;       // sign and check every message with a team key (issue 13)
+  int prefetch_steps = 0;  // > 0: policies synthesized ahead on a worker thread (issue 16)
 };
 
 [[noreturn]] void robotChild(const Models& m, const TeamSetup& setup, AgentId id, int fd) {
@@ -447,6 +448,7 @@ struct TeamSetup {
     if (setup.auth) tc.auth.key = TeamKey{0x5e, 0xc0, 0xde};  // any fixed key will do
     LcmTransport transport(tc, o);
     PolicyLibrary library(m.planning, m.scenario.world, synthesisOptions(m.scenario.planner));
+    if (setup.prefetch_steps > 0) library.startWorker(setup.prefetch_steps);
     TrafficSnapshot start = TrafficSnapshot::of(transport);
     SocketRobotLink link(fd, id, transport, &start);
     ClosedLoopOptions options;
@@ -458,7 +460,8 @@ struct TeamSetup {
     runtime.member_timeout = milliseconds(120000);
     PlannerRuntime planner(m.scenario, m.planning, m.execution, library, id, transport, link,
                            options, runtime);
-    int synthesized = library.synthesized();
+    // "synthesized": policies that entered in the step (made in it, or taken from the worker).
+    int synthesized = library.newPolicies();
     double synthesis_seconds = library.synthesisSeconds();
     planner.run(setup.steps, [&](const RuntimeStepRecord& r) {
       const TrafficSnapshot now = TrafficSnapshot::of(transport);
@@ -472,14 +475,14 @@ struct TeamSetup {
       w.commitment = r.commitment ? *r.commitment : -1;
       w.iterations = r.maxsum_iterations;
       w.digests_agree = r.digests_agree ? 1 : 0;
-      w.synthesized = library.synthesized() - synthesized;
+      w.synthesized = library.newPolicies() - synthesized;
       w.synthesis_seconds = library.synthesisSeconds() - synthesis_seconds;
       w.maxsum_bytes = static_cast<std::int64_t>(now.maxsum_bytes - start.maxsum_bytes);
       w.maxsum_msgs = static_cast<std::int64_t>(now.maxsum_msgs - start.maxsum_msgs);
       w.all_bytes = static_cast<std::int64_t>(now.all_bytes - start.all_bytes);
       w.step_seconds = r.step_seconds;
       w.expected_pure_reward = r.expected_pure_reward;
-      synthesized = library.synthesized();
+      synthesized = library.newPolicies();
       synthesis_seconds = library.synthesisSeconds();
       sendWire(fd, w);
     });
@@ -846,6 +849,59 @@ int compareAuth(const std::map<int, std::unique_ptr<Models>>& models, const std:
   return ok ? 0 : 1;
 }
 
+// Issue 16 item 4: the same team with synthesis in the step (L = 0) and with the coming tasks
+// prefetched by a worker thread (L = lookahead), alternately; slowest robot of each step.
+int comparePrefetch(const std::map<int, std::unique_ptr<Models>>& models,
+                    const std::vector<int>& sizes, const std::string& url, int steps,
+                    std::uint64_t seed, int rounds, int lookahead) {
+  std::printf("\n## Synthesis off the step path (--prefetch compare, L = %d, %d rounds each)\n\n",
+              lookahead, rounds);
+  std::printf(
+      "Steps with a new task: any robot took a new policy in it. Step wall time of the slowest "
+      "robot of each step (ms), pooled over the rounds.\n\n"
+      "| robots | L | new-task steps | median | p90 | max | other steps median | max | all "
+      "steps median | offline diffs |\n|---|---|---|---|---|---|---|---|---|---|\n");
+  bool ok = true;
+  for (const int n : sizes) {
+    std::map<int, std::vector<double>> arrival, other, all;
+    std::map<int, int> diffs;
+    for (int r = 0; r < 2 * rounds; ++r) {
+      TeamSetup setup;
+      setup.url = url;
+      setup.team = 400 + n;
+      setup.steps = steps;
+      setup.seed = seed;
+      setup.prefetch_steps = r % 2 == 1 ? lookahead : 0;
+      const TeamResult team = runTeam(*models.at(n), setup);
+      if (!team.error.empty()) {
+        std::fprintf(stderr, "bench_team: %d robots: %s\n", n, team.error.c_str());
+        return 1;
+      }
+      diffs[setup.prefetch_steps] += compareWithOffline(*models.at(n), setup, team.records);
+      std::map<Time, std::pair<double, bool>> by_step;  // slowest, new task
+      for (const Wire& w : team.records) {
+        auto& [slowest, fresh] = by_step[w.t];
+        slowest = std::max(slowest, w.step_seconds);
+        fresh = fresh || w.synthesized > 0;
+      }
+      for (const auto& [t, v] : by_step) {
+        if (t == 0) continue;  // start-up skew
+        (v.second ? arrival : other)[setup.prefetch_steps].push_back(v.first);
+        all[setup.prefetch_steps].push_back(v.first);
+      }
+    }
+    for (const int l : {0, lookahead}) {
+      const Summary a = summarize(arrival[l]), o = summarize(other[l]), x = summarize(all[l]);
+      std::printf("| %d | %d | %zu | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %d |\n", n, l, a.n,
+                  1e3 * a.median, 1e3 * a.p90, 1e3 * a.max, 1e3 * o.median, 1e3 * o.max,
+                  1e3 * x.median, diffs[l]);
+      ok = ok && diffs[l] == 0;
+    }
+    std::fflush(stdout);
+  }
+  return ok ? 0 : 1;
+}
+
 int main(int argc, char** argv) {
   CLI::App app{
       "dtpp decentralized team benchmark: planning-step wall time of 2, 4, 8 robot processes "
@@ -879,6 +935,15 @@ int main(int argc, char** argv) {
   int auth_rounds = 2;
   app.add_option("--auth-rounds", auth_rounds, "teams of each kind with --auth compare")
       ->check(CLI::Range(1, 20));
+  int prefetch_steps = 0;
+  app.add_option("--prefetch-steps", prefetch_steps,
+                 "robots synthesize the tasks of the next N steps on a worker thread (0: in "
+                 "the step)")
+      ->check(CLI::Range(0, 100000));
+  bool prefetch_compare = false;
+  app.add_flag("--prefetch-compare", prefetch_compare,
+               "per team size, teams with --prefetch-steps 0 and N alternately (--auth-rounds "
+               "each): step times of the steps with a new task");
   CLI11_PARSE(app, argc, argv);
 
   std::vector<int> team_sizes;
@@ -934,6 +999,9 @@ int main(int argc, char** argv) {
 
   bool all_ok = true;
   if (auth == "compare") return compareAuth(all_models, team_sizes, url, steps, seed, auth_rounds);
+  if (prefetch_compare)
+    return comparePrefetch(all_models, team_sizes, url, steps, seed, auth_rounds,
+                           std::max(1, prefetch_steps));
   for (const int n : team_sizes) {
     const Models* models = all_models[n].get();
     TeamSetup setup;
@@ -942,6 +1010,7 @@ int main(int argc, char** argv) {
     setup.steps = steps;
     setup.seed = seed;
     setup.auth = auth == "on";
+    setup.prefetch_steps = prefetch_steps;
     PingSetup ping;
     ping.url = ping_url;
     ping.team = 200 + n;

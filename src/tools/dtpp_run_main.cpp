@@ -1,6 +1,9 @@
 // dtpp_run: the offline closed loop on a scenario; writes a JSONL trace and a JSON summary.
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <ctime>
 #include <fstream>
 #include <iostream>
 
@@ -18,6 +21,60 @@ std::ofstream openOutput(const std::string& path, const char* flag) {
   std::ofstream out(path);
   if (!out) throw dtpp::InputError(path, flag, path, "cannot open the file for writing");
   return out;
+}
+
+// Wall and thread-CPU time of each step (between two records), split by whether a new policy
+// entered in it; printed only (the summary file stays a function of the inputs).
+struct StepTiming {
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point last_wall = Clock::now();
+  double last_cpu = threadCpuSeconds();
+  int last_new = 0;
+  std::vector<double> warm_wall, warm_cpu, new_wall, new_cpu;
+
+  static double threadCpuSeconds() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+  }
+  void record(int new_policies) {
+    const Clock::time_point now = Clock::now();
+    const double cpu = threadCpuSeconds();
+    const double wall = std::chrono::duration<double>(now - last_wall).count();
+    const bool warm = new_policies == last_new;
+    (warm ? warm_wall : new_wall).push_back(wall);
+    (warm ? warm_cpu : new_cpu).push_back(cpu - last_cpu);
+    last_wall = now;
+    last_cpu = cpu;
+    last_new = new_policies;
+  }
+  static double medianMs(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return 1e3 * v[v.size() / 2];
+  }
+};
+
+void printSummary(const dtpp::EpisodeSummary& summary, const dtpp::PolicyLibrary& library,
+                  const StepTiming& timing) {
+  const auto& sizes = summary.local.component_sizes;
+  std::cout << "steps " << summary.steps << "  reward " << summary.collected_reward << "  cost "
+            << summary.total_cost << "  pure reward " << summary.pure_reward << "  collisions "
+            << summary.vertex_collisions << " vertex, " << summary.swap_collisions
+            << " swap  tasks " << summary.tasks_paid << "/" << summary.tasks_seen << " paid\n"
+            << "local resolution " << summary.local.calls << " calls, "
+            << summary.local.fallback_plans << " fallback plans, " << summary.local.budget_exhausted
+            << " at the node budget, largest component "
+            << (sizes.empty() ? 0 : sizes.rbegin()->first) << "\n"
+            << "policies " << library.synthesized() << " synthesized, "
+            << library.synthesisSeconds() << " s on the step path, " << library.workerSeconds()
+            << " s on the worker (" << library.fromWorker() << " prefetched), " << library.evicted()
+            << " evicted, at most " << library.peakStored() << " stored\n"
+            << "step ms (median, wall / CPU): " << timing.warm_wall.size()
+            << " steps without a new policy " << StepTiming::medianMs(timing.warm_wall) << " / "
+            << StepTiming::medianMs(timing.warm_cpu) << ", " << timing.new_wall.size() << " with "
+            << StepTiming::medianMs(timing.new_wall) << " / "
+            << StepTiming::medianMs(timing.new_cpu) << "\n";
 }
 
 }  // namespace
@@ -76,7 +133,9 @@ int main(int argc, char** argv) {
     // Long runs say how far they are on stderr every 5 s (stdout keeps the one-line result).
     dtpp::ProgressMeter progress(total, std::chrono::milliseconds(quiet ? 0 : 5000),
                                  dtpp::ProgressMeter::Clock::now());
+    StepTiming timing;
     const dtpp::EpisodeSummary summary = loop.run(total, [&](const dtpp::TraceStep& r) {
+      timing.record(library.newPolicies());
       if (trace) trace << dtpp::traceStepToJson(r).dump() << "\n";
       if (auto line = progress.update(r.t, dtpp::ProgressMeter::Clock::now()))
         std::cerr << "dtpp_run: " << *line << std::endl;
@@ -86,21 +145,7 @@ int main(int argc, char** argv) {
                             {"evicted", library.evicted()},
                             {"peak_stored", library.peakStored()}};
     if (!summary_path.empty()) openOutput(summary_path, "--summary") << js.dump(2) << "\n";
-    if (!quiet)
-      std::cout << "steps " << summary.steps << "  reward " << summary.collected_reward << "  cost "
-                << summary.total_cost << "  pure reward " << summary.pure_reward << "  collisions "
-                << summary.vertex_collisions << " vertex, " << summary.swap_collisions
-                << " swap  tasks " << summary.tasks_paid << "/" << summary.tasks_seen << " paid\n"
-                << "local resolution " << summary.local.calls << " calls, "
-                << summary.local.fallback_plans << " fallback plans, "
-                << summary.local.budget_exhausted << " at the node budget, largest component "
-                << (summary.local.component_sizes.empty()
-                        ? 0
-                        : summary.local.component_sizes.rbegin()->first)
-                << "  policies " << library.synthesized() << " synthesized ("
-                << library.synthesisSeconds() << " s in the step, " << library.fromWorker()
-                << " from the worker), " << library.evicted() << " evicted, at most "
-                << library.peakStored() << " stored\n";
+    if (!quiet) printSummary(summary, library, timing);
     return 0;
   });
 }

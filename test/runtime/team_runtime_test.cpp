@@ -13,8 +13,9 @@
 namespace dtpp {
 namespace {
 
+// prefetch_steps > 0: every robot's library synthesizes the coming tasks on a worker thread.
 Records runDecentralized(const Models& m, std::uint64_t seed, int steps, double loss,
-                         int* mismatches) {
+                         int* mismatches, int prefetch_steps = 0, int* from_worker = nullptr) {
   auto bus = std::make_shared<MemoryBus>();
   KinematicWorld world(m.scenario, seed);
   Records out;
@@ -33,6 +34,7 @@ Records runDecentralized(const Models& m, std::uint64_t seed, int steps, double 
         cfg.loss.seed = 1000 + id;
         MemoryTransport transport(bus, cfg);
         PolicyLibrary library(m.planning, m.scenario.world, synthesisOptions(m.scenario.planner));
+        if (prefetch_steps > 0) library.startWorker(prefetch_steps);
         KinematicRobotLink link(world, id);
         ClosedLoopOptions opt;
         opt.seed = seed;
@@ -45,6 +47,7 @@ Records runDecentralized(const Models& m, std::uint64_t seed, int steps, double 
         });
         std::lock_guard<std::mutex> lock(mutex);
         *mismatches += runtime.digestMismatches();
+        if (from_worker) *from_worker += library.fromWorker();
       } catch (const std::exception& e) {
         std::lock_guard<std::mutex> lock(mutex);
         errors.push_back(e.what());
@@ -78,6 +81,16 @@ TEST(TeamRuntime, ReproducesTheOfflineLoopUnderTwentyPercentLoss) {
   int mismatches = 0;
   expectSame(runOffline(m, 9, 20), runDecentralized(m, 9, 20, 0.2, &mismatches));
   EXPECT_EQ(mismatches, 0);
+}
+
+TEST(TeamRuntime, ReproducesTheOfflineLoopWithSynthesisOnWorkers) {
+  // Issue 16 item 4: the coming tasks synthesized ahead on each robot's worker thread, under
+  // loss (re-run steps copy the team state, which prefetches again): decisions unchanged.
+  const Models m(DTPP_SOURCE_DIR "/test/data/runtime/three_robots.yaml");
+  int mismatches = 0, from_worker = 0;
+  expectSame(runOffline(m, 9, 30), runDecentralized(m, 9, 30, 0.2, &mismatches, 3, &from_worker));
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_GT(from_worker, 3 * 5) << "each robot took several policies from its worker";
 }
 
 }  // namespace
