@@ -60,10 +60,16 @@ void FactorNode::receive(const QMessage& message) {
 }
 
 std::vector<RMessage> FactorNode::computeMessages() {
-  const int n = table_.size();
   std::vector<RMessage> out;
+  out.reserve(table_.size());
+  appendMessages(out);
+  return out;
+}
+
+void FactorNode::appendMessages(std::vector<RMessage>& out) {
+  const int n = table_.size();
   last_change_ = 0.0;
-  if (n == 0) return out;
+  if (n == 0) return;
   // q_{n->k}(x) = q_{n->k}(0) + delta_n x, so sum_n q_n(x_n) = const + sum_{n in S} delta_n.
   const std::size_t subsets = std::size_t{1} << n;
   g_.resize(subsets);
@@ -75,7 +81,6 @@ std::vector<RMessage> FactorNode::computeMessages() {
 
   Lane with_bit, without_bit;
   sweep(g_.data(), n, with_bit.data(), without_bit.data());
-  out.reserve(n);
   for (int i = 0; i < n; ++i) {
     // r_{k->i} must not contain q_{i->k} itself.
     const double fresh = (with_bit[i] - q_delta_[i]) - without_bit[i];
@@ -84,7 +89,6 @@ std::vector<RMessage> FactorNode::computeMessages() {
     r_delta_[i] = delta;
     out.push_back(RMessage{task_, table_.candidates()[i], 0.5 * delta, -0.5 * delta});
   }
-  return out;
 }
 
 double FactorNode::value(const std::vector<AgentId>& committed) const {

@@ -1,5 +1,6 @@
 #include "dtpp/core/allocation/max_sum_agent.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "dtpp/core/error.hpp"
@@ -28,41 +29,52 @@ MaxSumAgent::MaxSumAgent(const FactorGraph& graph, AgentId self, const MaxSumPar
     : graph_(graph),
       self_(self),
       params_(MaxSumSolver(params).params()),  // throws for bad parameters
-      variable_(
-          graph.makeVariableNode(agentIndexOrThrow(graph, self), params.damping, params.tie_break)),
-      best_(graph.numAgents(), -1) {
-  for (int k = 0; k < graph.numTasks(); ++k)
-    if (factorHost(graph, k) == self)
-      factors_.emplace(graph.taskId(k), graph.makeFactorNode(k, params.damping));
+      variable_(graph.makeVariableNode(agentIndexOrThrow(graph, self), params.damping,
+                                       params.tie_break)) {
+  // A factor's host is one of its candidates: only our own tasks can be ours to host.
+  for (const FactorGraph::Membership& m : graph.tasksOf(graph.agentIndex(self)))
+    if (factorHost(graph, m.task) == self) {
+      factors_.push_back(graph.makeFactorNode(m.task, params.damping));
+      factor_tasks_.push_back(graph.taskId(m.task));
+    }
   startIteration();
+}
+
+void MaxSumAgent::beginRound(MaxSumPhase phase, std::optional<TaskId> decision) {
+  out_.phase = phase;
+  out_.iteration = iteration_;
+  out_.changed = false;
+  out_.decision = decision;
+  out_.q.clear();
+  out_.r.clear();
 }
 
 // Round Q: this agent's q messages, and the decision of the previous iteration.
 void MaxSumAgent::startIteration() {
   ++iteration_;
-  out_ =
-      MaxSumRound{MaxSumPhase::kQ, iteration_, false, decision_, variable_.computeMessages(), {}};
+  beginRound(MaxSumPhase::kQ, decision_);
+  variable_.appendMessages(out_.q);
   out_.changed = variable_.lastChange() > params_.tolerance;
 }
 
 // The anytime rule on the decisions of iteration `iteration`: keep the first best.
 void MaxSumAgent::record(int iteration, const std::vector<std::optional<TaskId>>* decisions) {
   if (!decisions) return;
-  FactorGraph::Choice choice(graph_.numAgents(), -1);
+  choice_.resize(graph_.numAgents());
   for (int a = 0; a < graph_.numAgents(); ++a) {
     const auto& d = (*decisions)[a];
-    choice[a] = d ? graph_.taskIndex(*d) : -1;
+    choice_[a] = d ? graph_.taskIndex(*d) : -1;
   }
   double value = 0.0;
   try {
-    value = graph_.value(choice);
+    value = graph_.value(choice_);
   } catch (const ProtocolViolation&) {
     ++violations_;  // a peer's decision outside its options: this iteration does not count
     return;
   }
   if (!params_.anytime || value > best_value_) {
     best_value_ = value;
-    best_ = choice;
+    best_ = choice_;
     best_iteration_ = iteration;
   }
 }
@@ -78,8 +90,8 @@ void MaxSumAgent::deliverTo(Node& node, const Message& m) {
 
 void MaxSumAgent::deliver(const QMessage& q) {
   if (out_.phase != MaxSumPhase::kQ) return;
-  auto f = factors_.find(q.task);
-  if (f != factors_.end()) deliverTo(f->second, q);
+  const auto f = std::lower_bound(factor_tasks_.begin(), factor_tasks_.end(), q.task);
+  if (f != factor_tasks_.end() && *f == q.task) deliverTo(factors_[f - factor_tasks_.begin()], q);
 }
 
 void MaxSumAgent::deliver(const RMessage& r) {
@@ -109,9 +121,9 @@ void MaxSumAgent::endRound(bool any_changed, const std::vector<std::optional<Tas
       if (iteration_ > 1) record(iteration_ - 1, decisions);
       q_changed_ = any_changed;
       // Round R: the hosted factors' r messages.
-      out_ = MaxSumRound{MaxSumPhase::kR, iteration_, false, std::nullopt, {}, {}};
-      for (auto& [task, factor] : factors_) {
-        for (const RMessage& r : factor.computeMessages()) out_.r.push_back(r);
+      beginRound(MaxSumPhase::kR, std::nullopt);
+      for (FactorNode& factor : factors_) {
+        factor.appendMessages(out_.r);
         out_.changed = out_.changed || factor.lastChange() > params_.tolerance;
       }
       break;
@@ -120,7 +132,7 @@ void MaxSumAgent::endRound(bool any_changed, const std::vector<std::optional<Tas
       const bool converged = !q_changed_ && !any_changed;
       if (converged) status_ = AllocationStatus::Converged;
       if (converged || iteration_ == params_.max_iterations)
-        out_ = MaxSumRound{MaxSumPhase::kDecision, iteration_, false, decision_, {}, {}};
+        beginRound(MaxSumPhase::kDecision, decision_);
       else
         startIteration();
       break;

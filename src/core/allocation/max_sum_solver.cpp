@@ -1,10 +1,9 @@
 #include "dtpp/core/allocation/max_sum_solver.hpp"
 
-#include <map>
+#include <stdexcept>
+#include <vector>
 
 #include "dtpp/core/allocation/max_sum_agent.hpp"
-
-#include <stdexcept>
 
 namespace dtpp {
 
@@ -25,7 +24,9 @@ AllocationResult MaxSumSolver::solve(const AllocationProblem& problem) const {
 
 // Every agent's MaxSumAgent over an in-process exchange: each round's messages are routed to
 // the agent hosting their receiver, and the first agent alone tracks the anytime choice (every
-// agent would compute the same one).
+// agent would compute the same one). The receivers are known before the first round: agent a
+// sends its q messages in the order of tasksOf(a), and its r messages factor by factor
+// (ascending task) and candidate by candidate, so routing is an array look-up per message.
 AllocationResult MaxSumSolver::solve(const FactorGraph& graph) const {
   const int n = graph.numAgents();
   if (n == 0) {  // nothing to decide: converged at once
@@ -42,6 +43,12 @@ AllocationResult MaxSumSolver::solve(const FactorGraph& graph) const {
   std::vector<int> host(graph.numTasks(), -1);  // agent index hosting factor k
   for (int k = 0; k < graph.numTasks(); ++k)
     if (const auto h = factorHost(graph, k)) host[k] = graph.agentIndex(*h);
+  std::vector<std::vector<int>> q_to(n), r_to(n);  // receiving agent of each outgoing message
+  for (int a = 0; a < n; ++a)
+    for (const FactorGraph::Membership& m : graph.tasksOf(a)) q_to[a].push_back(host[m.task]);
+  for (int k = 0; k < graph.numTasks(); ++k)
+    if (host[k] >= 0)
+      for (int c : graph.candidatesOf(k)) r_to[host[k]].push_back(c);
   std::vector<std::optional<TaskId>> decisions(n);
   while (!agents.front().done()) {
     bool any_changed = false;
@@ -49,8 +56,8 @@ AllocationResult MaxSumSolver::solve(const FactorGraph& graph) const {
       const MaxSumRound& out = agents[a].outgoing();
       any_changed = any_changed || out.changed;
       decisions[a] = out.decision;
-      for (const QMessage& q : out.q) agents[host[graph.taskIndex(q.task)]].deliver(q);
-      for (const RMessage& r : out.r) agents[graph.agentIndex(r.agent)].deliver(r);
+      for (size_t j = 0; j < out.q.size(); ++j) agents[q_to[a][j]].deliver(out.q[j]);
+      for (size_t j = 0; j < out.r.size(); ++j) agents[r_to[a][j]].deliver(out.r[j]);
     }
     for (int a = 0; a < n; ++a) agents[a].endRound(any_changed, a == 0 ? &decisions : nullptr);
   }

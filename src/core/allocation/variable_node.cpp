@@ -48,6 +48,13 @@ void VariableNode::receive(const RMessage& message) {
 }
 
 std::vector<QMessage> VariableNode::computeMessages() {
+  std::vector<QMessage> out;
+  out.reserve(options_.size());
+  appendMessages(out);
+  return out;
+}
+
+void VariableNode::appendMessages(std::vector<QMessage>& out) {
   // U(m) = u(m) + rho_m (rho_empty = u_empty = 0) is the summed r up to a constant; q_{i->k}
   // leaves out r_{k->i}, so "chose k" scores u(k) and "did not" scores the best other value.
   const double lowest = -std::numeric_limits<double>::infinity();
@@ -63,8 +70,6 @@ std::vector<QMessage> VariableNode::computeMessages() {
       second = score;
     }
   }
-  std::vector<QMessage> out;
-  out.reserve(options_.size());
   last_change_ = 0.0;
   for (size_t j = 0; j < options_.size(); ++j) {
     const double other = std::max(0.0, static_cast<int>(j) == best_index ? second : best);
@@ -74,7 +79,6 @@ std::vector<QMessage> VariableNode::computeMessages() {
     q_delta_[j] = delta;
     out.push_back(QMessage{agent_, options_[j].task, 0.5 * delta, -0.5 * delta});
   }
-  return out;
 }
 
 std::optional<TaskId> VariableNode::decide() const {

@@ -30,6 +30,9 @@ class FactorNode {
   /// then damped like the q messages. Cost O(2^|J_k|): G by one addition per subset, and both
   /// maxima for every i by one pass of pairwise block maxima (2^n + 2^(n-1) + ... steps).
   std::vector<RMessage> computeMessages();
+  /// The same messages appended to `out` (a caller's reused buffer: no allocation once its
+  /// capacity suffices).
+  void appendMessages(std::vector<RMessage>& out);
 
   /// Largest |change| of delta() over the messages of the last computeMessages() call.
   double lastChange() const { return last_change_; }

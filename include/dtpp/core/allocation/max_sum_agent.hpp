@@ -63,6 +63,7 @@ class MaxSumAgent {
   int violations() const { return violations_; }
 
  private:
+  void beginRound(MaxSumPhase phase, std::optional<TaskId> decision);
   void startIteration();
   void record(int iteration, const std::vector<std::optional<TaskId>>* decisions);
   template <typename Node, typename Message>
@@ -72,14 +73,18 @@ class MaxSumAgent {
   AgentId self_;
   MaxSumParams params_;
   VariableNode variable_;
-  std::map<TaskId, FactorNode> factors_;  // hosted, by task id
-  MaxSumRound out_;
+  // Hosted factors ascending by task id, and their ids (a short sorted list: the lookup of a
+  // q message's receiver costs a few comparisons, no map node).
+  std::vector<FactorNode> factors_;
+  std::vector<TaskId> factor_tasks_;
+  MaxSumRound out_;                 // refilled in place each round: its buffers keep their capacity
   std::optional<TaskId> decision_;  // after the last completed iteration
   int iteration_ = 0;
   bool q_changed_ = false;
   bool done_ = false;
   AllocationStatus status_ = AllocationStatus::IterationLimit;
-  FactorGraph::Choice best_;
+  FactorGraph::Choice choice_;  // scratch of record()
+  FactorGraph::Choice best_;    // empty until an iteration is recorded (= every agent idle)
   double best_value_ = -std::numeric_limits<double>::infinity();
   int best_iteration_ = 0;
   int violations_ = 0;

@@ -38,6 +38,9 @@ class VariableNode {
   /// then damped against the previous output: out = damping * previous + (1 - damping) * new.
   /// Cost O(|M^i|) (the two largest rho are found once).
   std::vector<QMessage> computeMessages();
+  /// The same messages appended to `out` (a caller's reused buffer: no allocation once its
+  /// capacity suffices).
+  void appendMessages(std::vector<QMessage>& out);
 
   /// Largest |change| of delta() over the messages of the last computeMessages() call.
   double lastChange() const { return last_change_; }
