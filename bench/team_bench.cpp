@@ -37,6 +37,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench_clock.hpp"
 #include "dtpp/comm/lcm_transport.hpp"
 #include "dtpp/comm/multicast_route.hpp"
 #include "dtpp/core/error.hpp"
@@ -79,6 +80,7 @@ struct Wire {
   std::int64_t sequence_gaps = 0;  // kDone: messages the robot saw missing (loss estimate)
   std::int64_t dropped = 0;        // kDone: received buffers dropped by the checks
   double step_seconds = 0.0;       // kRecord
+  double cpu_seconds = 0.0;        // kRecord: robot process CPU time since its previous record
   double synthesis_seconds = 0.0;  // kRecord: policy synthesis inside the step
   double expected_pure_reward = 0.0;
   char text[256] = {};  // kError
@@ -460,8 +462,10 @@ struct TeamSetup {
                            options, runtime);
     int synthesized = library.synthesized();
     double synthesis_seconds = library.synthesisSeconds();
+    double cpu_at_record = dtpp::bench::processCpuSeconds();
     planner.run(setup.steps, [&](const RuntimeStepRecord& r) {
       const TrafficSnapshot now = TrafficSnapshot::of(transport);
+      const double cpu_now = dtpp::bench::processCpuSeconds();
       Wire w;
       w.kind = kRecord;
       w.robot = id;
@@ -478,6 +482,8 @@ struct TeamSetup {
       w.maxsum_msgs = static_cast<std::int64_t>(now.maxsum_msgs - start.maxsum_msgs);
       w.all_bytes = static_cast<std::int64_t>(now.all_bytes - start.all_bytes);
       w.step_seconds = r.step_seconds;
+      w.cpu_seconds = cpu_now - cpu_at_record;
+      cpu_at_record = cpu_now;
       w.expected_pure_reward = r.expected_pure_reward;
       synthesized = library.synthesized();
       synthesis_seconds = library.synthesisSeconds();
@@ -685,7 +691,7 @@ void report(int n, const Models& m, const TeamSetup& setup, const TeamResult& te
     bool synthesis = false;
   };
   std::map<Time, StepStats> steps;
-  std::vector<double> steady, synth, synth_seconds, first, bytes_robot;
+  std::vector<double> steady, steady_cpu, synth, synth_seconds, first, bytes_robot;
   int mismatch_steps = 0;
   for (const Wire& w : team.records) steps[w.t].synthesis |= w.synthesized > 0;
   for (const Wire& w : team.records) {
@@ -706,6 +712,7 @@ void report(int n, const Models& m, const TeamSetup& setup, const TeamResult& te
       if (w.synthesized > 0) synth_seconds.push_back(w.synthesis_seconds);
     } else {
       steady.push_back(w.step_seconds);
+      steady_cpu.push_back(w.cpu_seconds);
       bytes_robot.push_back(static_cast<double>(w.maxsum_bytes));
     }
   }
@@ -735,6 +742,7 @@ void report(int n, const Models& m, const TeamSetup& setup, const TeamResult& te
       steady_team.size(), setup.steps, synth_team.size());
   std::printf("| samples | n | median | p90 | max |\n|---|---|---|---|---|\n");
   printMs("steady steps, every robot", summarize(steady));
+  printMs("steady steps, every robot: process CPU time per step", summarize(steady_cpu));
   printMs("steady steps, slowest robot of each step", summarize(steady_team));
   char label[160];
   std::snprintf(label, sizeof label, "... where max-sum converged (< %d iterations)", cap);
