@@ -61,6 +61,11 @@ if(CATKIN_ENABLE_TESTING)
   add_executable(step_checker EXCLUDE_FROM_ALL ${PROJECT_SOURCE_DIR}/test/ros/step_checker.cpp)
   target_link_libraries(step_checker dtpp_record_check dtpp_ros gtest)
   add_dependencies(tests step_checker)
+  # The start handshake against a live master (test/ros/subscriber_handshake.test).
+  add_executable(subscriber_handshake_test EXCLUDE_FROM_ALL
+                 ${PROJECT_SOURCE_DIR}/test/ros/subscriber_handshake_test.cpp)
+  target_link_libraries(subscriber_handshake_test dtpp_ros_handshake dtpp_record_check gtest)
+  add_dependencies(tests subscriber_handshake_test)
   # Parameter defaults of planner_node against the core options structs (no ROS master).
   dtpp_gtests(DIR test/ros_params LIBS dtpp_ros_planner)
 endif()

@@ -52,6 +52,7 @@ dtpp_rostest(ros/faults_external_tasks.test ${team} fault_checker ${py_msgs})
 dtpp_rostest(ros/planner_markers.test ${team} marker_checker)
 dtpp_rostest(ros/segway_physics.test planner_node simulator_node physics_checker)
 dtpp_rostest(ros/snapshot.test snapshot_node trace_player snapshot_checker)
+dtpp_rostest(ros/subscriber_handshake.test subscriber_handshake_test)
 # Issue 13 attack suite: keyed planners against an outsider on the multicast group (93_attacks).
 set(attack attack_node fault_checker ${team})
 foreach(name crash_pair flood forge fragment_fuzz replay replay_dead)
