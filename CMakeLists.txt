@@ -51,6 +51,7 @@ catkin_package(
   CATKIN_DEPENDS roscpp rospy std_msgs std_srvs geometry_msgs nav_msgs visualization_msgs tf2 tf2_ros message_runtime
   DEPENDS dtpp_eigen dtpp_yaml_cpp dtpp_png)
 catkin_install_python(PROGRAMS scripts/task_generator.py scripts/compare_records.py scripts/plot_trace.py scripts/plot_montecarlo.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(FILES scripts/dtpp_records.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})  # imported by compare_records.py
 
 # Each module owns one fragment in cmake/modules/ (NN_name.cmake, included in order), so that
 # modules can be added without touching this file. Core modules link only Eigen and yaml-cpp.

@@ -3,7 +3,11 @@
 prints how many (step, robot) decisions are identical and exits 1 if any differs."""
 import argparse
 import json
+import os
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))  # dtpp_records.py lies beside
+import dtpp_records  # noqa: E402
 
 
 def main():
@@ -19,16 +23,12 @@ def main():
                 offline[(rec["t"], r["id"])] = (r["cell"], r["commitment"], r["next_action"])
     same = total = 0
     for path in args.records:
-        with open(path) as f:
-            for line in f:
-                r = json.loads(line)
-                if "t" not in r:  # the planner's final status line ("done": true)
-                    continue
-                key = (r["t"], r["robot"])
-                if key not in offline:
-                    continue
-                total += 1
-                same += offline[key] == (r["cell"], r["commitment"], r["action"])
+        for r in dtpp_records.step_records(path):
+            key = (r["t"], r["robot"])
+            if key not in offline:
+                continue
+            total += 1
+            same += offline[key] == (r["cell"], r["commitment"], r["action"])
     print(f"decentralized vs offline: {same}/{total} decisions identical")
     sys.exit(0 if total and same == total else 1)
 

@@ -8,15 +8,19 @@ planner wrote all steps + 1 records; the rosbag B holds the run's team topics (s
 robot's odometry and observations, grid, belief, markers, tf). Parameters: ~port, ~timeout (s).
 """
 
-import json
 import os
 import subprocess
+import sys
 import tempfile
 import unittest
 
 import rosbag
+import rospkg
 import rospy
 import rostest
+
+sys.path.insert(0, os.path.join(rospkg.RosPack().get_path("dtpp"), "scripts"))
+import dtpp_records  # noqa: E402  (the record-file reader every checker shares)
 
 
 class LaunchFinish(unittest.TestCase):
@@ -37,11 +41,13 @@ class LaunchFinish(unittest.TestCase):
         self.assertNotIn("REQUIRED process", out)
         self.assertNotIn("has died", out)
         for rid in (1, 2):
-            with open("%s_%d.jsonl" % (record, rid)) as f:
-                lines = [json.loads(l) for l in f]
-            # Steps 0..11, then the planner's final status (a normal finish).
-            self.assertEqual([l["t"] for l in lines[:-1]], list(range(12)))
-            self.assertTrue(lines[-1].get("done"), lines[-1])
+            path = "%s_%d.jsonl" % (record, rid)
+            lines = dtpp_records.read_lines(path)
+            # Steps 0..11, then the planner's final status (a normal finish) as the last line.
+            self.assertEqual([l["t"] for l in dtpp_records.step_records(path)], list(range(12)))
+            self.assertEqual(len(lines), 13, lines[-1:])
+            self.assertIsNotNone(dtpp_records.final_status(path), lines[-1:])
+            self.assertFalse(dtpp_records.is_step(lines[-1]), lines[-1])
         with rosbag.Bag(bag) as b:
             topics = b.get_type_and_topic_info().topics
         for t in ["/dtpp/steps", "/dtpp/grid", "/dtpp/belief", "/dtpp/markers", "/tf",

@@ -35,6 +35,7 @@ from nav_msgs.msg import Odometry
 PKG = rospkg.RosPack().get_path("dtpp")
 sys.path.insert(0, os.path.join(PKG, "scripts"))
 import dtpp_rviz  # noqa: E402  (the camera model the config is generated with)
+import dtpp_records  # noqa: E402  (the record-file reader every checker shares)
 
 BACKGROUND = np.array([48, 48, 48])
 WARN, ERROR = np.array([192, 128, 0]), np.array([192, 0, 0])
@@ -73,23 +74,6 @@ def longest_run(flags):
     return best
 
 
-def read_last_record(path):
-    """The last complete JSON line of a planner's record file (None if there is none yet)."""
-    try:
-        with open(path) as f:
-            lines = [l for l in f.read().split("\n") if l.strip()]
-    except OSError:
-        return None
-    for line in reversed(lines):
-        try:
-            r = json.loads(line)
-        except ValueError:
-            continue
-        if "t" in r:  # a step line, not the final status
-            return r
-    return None
-
-
 def scenario_cells(path):
     with open(path) as f:
         doc = yaml.safe_load(f)
@@ -124,7 +108,7 @@ class RvizScreenshot(unittest.TestCase):
         deadline = time.time() + rospy.get_param("~team_timeout", 300.0)
         while not rospy.is_shutdown() and time.time() < deadline:
             for rid in team:
-                last_line = read_last_record("%s_%d.jsonl" % (prefix, rid))
+                last_line = dtpp_records.last_step_record("%s_%d.jsonl" % (prefix, rid))
                 if last_line and last_line["t"] >= settle:
                     last[rid] = last_line
             if set(last) >= set(team) and set(odom) >= set(team):

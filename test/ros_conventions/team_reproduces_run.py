@@ -13,6 +13,7 @@ Parameters: ~scenario, ~seed, ~records, ~steps, ~timeout (s).
 import json
 import os
 import subprocess
+import sys
 import tempfile
 import time
 import unittest
@@ -24,23 +25,8 @@ import yaml
 from roslib.packages import find_node
 
 PKG = rospkg.RosPack().get_path("dtpp")
-
-
-def complete_records(path, steps):
-    """The parsed lines of a record file with t <= steps (a line being written is skipped)."""
-    out = []
-    try:
-        with open(path) as f:
-            for line in f:
-                try:
-                    r = json.loads(line)
-                except ValueError:
-                    continue
-                if "t" in r and r["t"] <= steps:  # not the final status line
-                    out.append(r)
-    except OSError:
-        pass
-    return out
+sys.path.insert(0, os.path.join(PKG, "scripts"))
+import dtpp_records  # noqa: E402  (the record-file reader every checker shares)
 
 
 class TeamReproducesRun(unittest.TestCase):
@@ -54,7 +40,8 @@ class TeamReproducesRun(unittest.TestCase):
         deadline = time.time() + rospy.get_param("~timeout", 280.0)
         records = {}
         while time.time() < deadline and not rospy.is_shutdown():
-            records = {rid: complete_records("%s_%d.jsonl" % (prefix, rid), steps) for rid in robots}
+            records = {rid: dtpp_records.step_records("%s_%d.jsonl" % (prefix, rid), steps)
+                       for rid in robots}
             if all(len(r) >= steps + 1 for r in records.values()):
                 break
             time.sleep(0.2)
