@@ -11,13 +11,12 @@
 // of dual_bound.hpp), so it is a lower bound on the true ratio; mixed = some of each.
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <ctime>
 #include <random>
 #include <vector>
 
+#include "bench_clock.hpp"
 #include "dtpp/core/allocation/bounded_max_sum.hpp"
 #include "dtpp/core/allocation/candidate_pruning.hpp"
 #include "dtpp/core/allocation/dual_bound.hpp"
@@ -28,13 +27,7 @@
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+using dtpp::bench::median;
 
 double mean(const std::vector<double>& v) {
   double s = 0.0;
@@ -42,22 +35,16 @@ double mean(const std::vector<double>& v) {
   return v.empty() ? 0.0 : s / v.size();
 }
 
-double threadCpuMs() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return 1e3 * ts.tv_sec + 1e-6 * ts.tv_nsec;
-}
-
 // CPU time of this thread (what one core spends, insensitive to other load) and wall time.
 struct Timing {
   std::vector<double> cpu, wall;
   template <typename F>
   void run(F&& f) {
-    const double c0 = threadCpuMs();
-    const auto t0 = Clock::now();
+    const double c0 = dtpp::bench::threadCpuSeconds();
+    const double t0 = dtpp::bench::wallSeconds();
     f();
-    wall.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
-    cpu.push_back(threadCpuMs() - c0);
+    wall.push_back(1e3 * (dtpp::bench::wallSeconds() - t0));
+    cpu.push_back(1e3 * (dtpp::bench::threadCpuSeconds() - c0));
   }
 };
 
