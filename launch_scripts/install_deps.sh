@@ -19,7 +19,7 @@ packages=(
   # messaging, physics, rendering
   liblcm-dev liblcm-bin libglib2.0-dev libode-dev libosmesa6-dev libfreetype-dev fonts-dejavu-core
   libpng-dev
-  # team message authentication (crypto_auth)
+  # team message authentication (keyed BLAKE2b, crypto_generichash)
   libsodium-dev
   # numerics, parsing
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libnlopt-cxx-dev

@@ -4,7 +4,7 @@
 # lcm_wrap_types, so LCM is found with pkg-config and lcm-gen is run by a custom command.
 
 pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
-# Team message authentication (crypto_auth, issue 13): Debian libsodium-dev.
+# Team message authentication (keyed BLAKE2b, crypto_generichash; issue 13): Debian libsodium-dev.
 pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 find_program(DTPP_LCM_GEN lcm-gen REQUIRED)
 

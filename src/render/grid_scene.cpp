@@ -133,9 +133,9 @@ Scene buildGridScene(const GridSceneState& st, const SceneStyle& style) {
 }
 
 namespace {
-Scene buildGridSceneAtZero(const GridSceneState& st, const SceneStyle& style) {
+
+void checkBelief(const GridSceneState& st) {
   const GridWorld& w = st.world;
-  const double cs = st.cell_size;
   if (static_cast<int>(st.belief.size()) != w.numUncertain())
     throw InputError(
         "scene", "belief", std::to_string(st.belief.size()) + " values",
@@ -143,8 +143,10 @@ Scene buildGridSceneAtZero(const GridSceneState& st, const SceneStyle& style) {
   for (double b : st.belief)
     if (!(b >= 0.0 && b <= 1.0))
       throw InputError("scene", "belief", std::to_string(b), "must be in [0, 1]");
+}
 
-  const ThemeColors tc = themeColors(style.theme);
+// Background, overlay colours and the ground grid.
+Scene emptyScene(const GridWorld& w, double cs, const ThemeColors& tc, const SceneStyle& style) {
   Scene scene;
   scene.background = tc.background;
   scene.overlay.text = tc.label;
@@ -156,9 +158,11 @@ Scene buildGridSceneAtZero(const GridSceneState& st, const SceneStyle& style) {
   scene.grid.cell_count_y = w.height() + 2 * style.grid_margin_cells;
   scene.grid.center = {0.5 * w.width() * cs, 0.5 * w.height() * cs, 0.0};
   scene.grid.color = tc.grid;
-  auto& out = scene.markers;
-  const double block_h = std::max(0.01, style.block_height) * cs;
+  return scene;
+}
 
+void appendCells(std::vector<SceneMarker>& out, const GridWorld& w, double cs, double block_h,
+                 const ThemeColors& tc) {
   // Floor tiles of the world's cells (a thin slab whose top sits just under the ground grid).
   SceneMarker tiles = marker("cells", 0, MarkerType::kCubeList);
   tiles.scale = {0.98 * cs, 0.98 * cs, 0.02 * cs};
@@ -177,7 +181,11 @@ Scene buildGridSceneAtZero(const GridSceneState& st, const SceneStyle& style) {
       if (w.kind({x, y}) == CellKind::kObstacle)
         obstacles.points.push_back(cellCenter({x, y}, cs, 0.5 * block_h));
   if (!obstacles.points.empty()) out.push_back(obstacles);
+}
 
+void appendUncertain(std::vector<SceneMarker>& out, const GridSceneState& st, double cs,
+                     double block_h, const ThemeColors& tc, const SceneStyle& style) {
+  const GridWorld& w = st.world;
   // Uncertain cells: a block whose opacity is P(blocked), and an outline that stays visible
   // when the belief is near zero.
   for (int i = 0; i < w.numUncertain(); ++i) {
@@ -196,7 +204,10 @@ Scene buildGridSceneAtZero(const GridSceneState& st, const SceneStyle& style) {
       out.push_back(text("belief", i, cellCenter(c, cs, block_h + 0.18 * cs), 0.17 * cs,
                          formatBelief(belief), tc.label));
   }
+}
 
+void appendGoals(std::vector<SceneMarker>& out, const GridSceneState& st, double cs,
+                 const ThemeColors& tc, const SceneStyle& style) {
   // Goals: a tinted tile and a pentagon on every goal cell, the steps left above the first.
   for (const TaskView& task : st.tasks) {
     int k = 0;
@@ -225,6 +236,112 @@ Scene buildGridSceneAtZero(const GridSceneState& st, const SceneStyle& style) {
                          0.15 * cs, "task " + std::to_string(task.id), tc.label));
     }
   }
+}
+
+// The line from a robot to the goal cell of its task nearest to it: where it is heading.
+void appendCommitment(std::vector<SceneMarker>& out, const RobotView& rb, const Rgba& col,
+                      const std::map<TaskId, const TaskView*>& tasks_by_id, double cs) {
+  const Eigen::Vector3d base(rb.position.x(), rb.position.y(), 0.0);
+  auto it = tasks_by_id.find(*rb.commitment);
+  if (it != tasks_by_id.end() && !it->second->goal.empty()) {
+    // To the goal cell nearest to the robot: that is where it is heading.
+    Eigen::Vector3d best = cellCenter(it->second->goal.front(), cs);
+    for (const Cell& c : it->second->goal) {
+      const Eigen::Vector3d p = cellCenter(c, cs);
+      if ((p - base).norm() < (best - base).norm()) best = p;
+    }
+    SceneMarker line = marker("commitments", rb.id, MarkerType::kLineStrip);
+    const double z = 0.07 * cs;
+    line.points = {base + Eigen::Vector3d(0, 0, z), best + Eigen::Vector3d(0, 0, z)};
+    line.scale = Eigen::Vector3d::Constant(0.05 * cs);
+    line.color = col.withAlpha(0.95f);
+    out.push_back(line);
+    SceneMarker end = marker("commitment_ends", rb.id, MarkerType::kSphere);
+    end.position = best + Eigen::Vector3d(0, 0, z);
+    end.scale = Eigen::Vector3d::Constant(0.14 * cs);
+    end.color = col;
+    out.push_back(end);
+  }
+}
+
+void appendNextCell(std::vector<SceneMarker>& out, const RobotView& rb, const Rgba& col,
+                    double cs) {
+  const Eigen::Vector3d base(rb.position.x(), rb.position.y(), 0.0);
+  const Eigen::Vector3d target = cellCenter(*rb.next_cell, cs);
+  const Eigen::Vector3d d = target - base;
+  if (d.head<2>().norm() > 0.25 * cs) {
+    out.push_back(
+        cellOutline("next_cells", rb.id, *rb.next_cell, cs, 0.09 * cs, 0.01 * cs, 0.055 * cs, col));
+    SceneMarker arrow = marker("next_moves", rb.id, MarkerType::kArrow);
+    const Eigen::Vector3d dir = d.normalized();
+    const double z = 0.035 * cs;
+    arrow.points = {base + 0.3 * cs * dir + Eigen::Vector3d(0, 0, z),
+                    target - 0.18 * cs * dir + Eigen::Vector3d(0, 0, z)};
+    arrow.scale = {0.07 * cs, 0.18 * cs, 0.2 * cs};
+    arrow.color = col;
+    out.push_back(arrow);
+  }
+}
+
+// Footprint, body and label of a robot; returns the height of its top.
+double appendRobotBody(std::vector<SceneMarker>& out, const RobotView& rb, const Rgba& col,
+                       double cs, const ThemeColors& tc, const SceneStyle& style) {
+  const Eigen::Vector3d base(rb.position.x(), rb.position.y(), 0.0);
+  SceneMarker foot = marker("robot_footprints", rb.id, MarkerType::kCylinder);
+  foot.position = base + Eigen::Vector3d(0, 0, 0.006 * cs);
+  foot.scale = {0.78 * cs, 0.78 * cs, 0.008 * cs};
+  foot.color = col.withAlpha(0.4f);
+  out.push_back(foot);
+  const std::string ns = "robot_" + std::to_string(rb.id);
+  const double s = robotScale(rb.kind, cs);
+  const double top = rb.kind == RobotKind::kSegway
+                         ? appendSegwayMarkers(out, ns, 0, rb.position, rb.yaw, col, s)
+                         : appendTurtlebotMarkers(out, ns, 0, rb.position, rb.yaw, col, s);
+  if (style.robot_labels)
+    out.push_back(text("robot_ids", rb.id, base + Eigen::Vector3d(0, 0.5 * cs, top + 0.2 * cs),
+                       0.2 * cs, "R" + std::to_string(rb.id), tc.label));
+  return top;
+}
+
+void appendLegend(Scene& scene, const GridSceneState& st, const ThemeColors& tc,
+                  const SceneStyle& style) {
+  const GridWorld& w = st.world;
+  auto& lg = scene.legend;
+  bool any_obstacle = false;
+  for (int y = 0; y < w.height() && !any_obstacle; ++y)
+    for (int x = 0; x < w.width() && !any_obstacle; ++x)
+      any_obstacle = w.kind({x, y}) == CellKind::kObstacle;
+  if (any_obstacle) lg.push_back({LegendSwatch::kBox, SceneColors::obstacle(), "known obstacle"});
+  if (w.numUncertain() > 0)
+    lg.push_back({LegendSwatch::kOpacityRamp, SceneColors::uncertain(),
+                  "uncertain cell, opacity = P(blocked)"});
+  if (!st.tasks.empty())
+    lg.push_back({LegendSwatch::kPentagon, SceneColors::goal(), "goal, number = steps left to tf"});
+  if (style.commitments)
+    lg.push_back({LegendSwatch::kLine, tc.neutral, "commitment: robot \u2192 task goal"});
+  if (style.next_cells) lg.push_back({LegendSwatch::kOutline, tc.neutral, "planned next cell"});
+  if (!st.robots.empty()) {
+    lg.push_back({LegendSwatch::kHeader, tc.label, "Robots"});
+    for (const RobotView& rb : st.robots) {
+      std::string label =
+          "R" + std::to_string(rb.id) + (rb.kind == RobotKind::kSegway ? " segway" : " turtlebot");
+      label += rb.commitment ? " \u2192 task " + std::to_string(*rb.commitment) : " \u00b7 idle";
+      lg.push_back({LegendSwatch::kDisc, robotColor(rb.color_index), label});
+    }
+  }
+}
+
+Scene buildGridSceneAtZero(const GridSceneState& st, const SceneStyle& style) {
+  checkBelief(st);
+  const GridWorld& w = st.world;
+  const double cs = st.cell_size;
+  const ThemeColors tc = themeColors(style.theme);
+  Scene scene = emptyScene(w, cs, tc, style);
+  auto& out = scene.markers;
+  const double block_h = std::max(0.01, style.block_height) * cs;
+  appendCells(out, w, cs, block_h, tc);
+  appendUncertain(out, st, cs, block_h, tc, style);
+  appendGoals(out, st, cs, tc, style);
 
   // Robots, their commitment lines and planned next cells.
   std::map<TaskId, const TaskView*> tasks_by_id;
@@ -232,92 +349,16 @@ Scene buildGridSceneAtZero(const GridSceneState& st, const SceneStyle& style) {
   double tallest = block_h;
   for (const RobotView& rb : st.robots) {
     const Rgba col = robotColor(rb.color_index);
-    const Eigen::Vector3d base(rb.position.x(), rb.position.y(), 0.0);
-    if (style.commitments && rb.commitment) {
-      auto it = tasks_by_id.find(*rb.commitment);
-      if (it != tasks_by_id.end() && !it->second->goal.empty()) {
-        // To the goal cell nearest to the robot: that is where it is heading.
-        Eigen::Vector3d best = cellCenter(it->second->goal.front(), cs);
-        for (const Cell& c : it->second->goal) {
-          const Eigen::Vector3d p = cellCenter(c, cs);
-          if ((p - base).norm() < (best - base).norm()) best = p;
-        }
-        SceneMarker line = marker("commitments", rb.id, MarkerType::kLineStrip);
-        const double z = 0.07 * cs;
-        line.points = {base + Eigen::Vector3d(0, 0, z), best + Eigen::Vector3d(0, 0, z)};
-        line.scale = Eigen::Vector3d::Constant(0.05 * cs);
-        line.color = col.withAlpha(0.95f);
-        out.push_back(line);
-        SceneMarker end = marker("commitment_ends", rb.id, MarkerType::kSphere);
-        end.position = best + Eigen::Vector3d(0, 0, z);
-        end.scale = Eigen::Vector3d::Constant(0.14 * cs);
-        end.color = col;
-        out.push_back(end);
-      }
-    }
-    if (style.next_cells && rb.next_cell) {
-      const Eigen::Vector3d target = cellCenter(*rb.next_cell, cs);
-      const Eigen::Vector3d d = target - base;
-      if (d.head<2>().norm() > 0.25 * cs) {
-        out.push_back(cellOutline("next_cells", rb.id, *rb.next_cell, cs, 0.09 * cs, 0.01 * cs,
-                                  0.055 * cs, col));
-        SceneMarker arrow = marker("next_moves", rb.id, MarkerType::kArrow);
-        const Eigen::Vector3d dir = d.normalized();
-        const double z = 0.035 * cs;
-        arrow.points = {base + 0.3 * cs * dir + Eigen::Vector3d(0, 0, z),
-                        target - 0.18 * cs * dir + Eigen::Vector3d(0, 0, z)};
-        arrow.scale = {0.07 * cs, 0.18 * cs, 0.2 * cs};
-        arrow.color = col;
-        out.push_back(arrow);
-      }
-    }
-    SceneMarker foot = marker("robot_footprints", rb.id, MarkerType::kCylinder);
-    foot.position = base + Eigen::Vector3d(0, 0, 0.006 * cs);
-    foot.scale = {0.78 * cs, 0.78 * cs, 0.008 * cs};
-    foot.color = col.withAlpha(0.4f);
-    out.push_back(foot);
-    const std::string ns = "robot_" + std::to_string(rb.id);
-    const double s = robotScale(rb.kind, cs);
-    const double top = rb.kind == RobotKind::kSegway
-                           ? appendSegwayMarkers(out, ns, 0, rb.position, rb.yaw, col, s)
-                           : appendTurtlebotMarkers(out, ns, 0, rb.position, rb.yaw, col, s);
-    tallest = std::max(tallest, top);
-    if (style.robot_labels)
-      out.push_back(text("robot_ids", rb.id, base + Eigen::Vector3d(0, 0.5 * cs, top + 0.2 * cs),
-                         0.2 * cs, "R" + std::to_string(rb.id), tc.label));
+    if (style.commitments && rb.commitment) appendCommitment(out, rb, col, tasks_by_id, cs);
+    if (style.next_cells && rb.next_cell) appendNextCell(out, rb, col, cs);
+    tallest = std::max(tallest, appendRobotBody(out, rb, col, cs, tc, style));
   }
 
   scene.focus = Eigen::AlignedBox3d(Eigen::Vector3d(0, 0, 0),
                                     Eigen::Vector3d(w.width() * cs, w.height() * cs, tallest));
   scene.title = style.title.empty() ? "t = " + std::to_string(st.t) : style.title;
   scene.subtitle = st.name;
-
-  if (style.legend) {
-    auto& lg = scene.legend;
-    bool any_obstacle = false;
-    for (int y = 0; y < w.height() && !any_obstacle; ++y)
-      for (int x = 0; x < w.width() && !any_obstacle; ++x)
-        any_obstacle = w.kind({x, y}) == CellKind::kObstacle;
-    if (any_obstacle) lg.push_back({LegendSwatch::kBox, SceneColors::obstacle(), "known obstacle"});
-    if (w.numUncertain() > 0)
-      lg.push_back({LegendSwatch::kOpacityRamp, SceneColors::uncertain(),
-                    "uncertain cell, opacity = P(blocked)"});
-    if (!st.tasks.empty())
-      lg.push_back(
-          {LegendSwatch::kPentagon, SceneColors::goal(), "goal, number = steps left to tf"});
-    if (style.commitments)
-      lg.push_back({LegendSwatch::kLine, tc.neutral, "commitment: robot \u2192 task goal"});
-    if (style.next_cells) lg.push_back({LegendSwatch::kOutline, tc.neutral, "planned next cell"});
-    if (!st.robots.empty()) {
-      lg.push_back({LegendSwatch::kHeader, tc.label, "Robots"});
-      for (const RobotView& rb : st.robots) {
-        std::string label = "R" + std::to_string(rb.id) +
-                            (rb.kind == RobotKind::kSegway ? " segway" : " turtlebot");
-        label += rb.commitment ? " \u2192 task " + std::to_string(*rb.commitment) : " \u00b7 idle";
-        lg.push_back({LegendSwatch::kDisc, robotColor(rb.color_index), label});
-      }
-    }
-  }
+  if (style.legend) appendLegend(scene, st, tc, style);
   return scene;
 }
 }  // namespace

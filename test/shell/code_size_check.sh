@@ -9,12 +9,7 @@
 set -euo pipefail
 repo=$(cd "${1:-$(dirname "${BASH_SOURCE[0]}")/../..}" && pwd)
 max_file=500 max_function=80
-ALLOWED=(
-  # core/allocation belongs to the allocation work (issue 16, perf); split there, then remove.
-  "src/core/allocation/bounded_max_sum.cpp:dtpp::BoundedMaxSumSolver::solve"
-  # The goal-candidate drawing (goals) is being added inside it; split after that merge.
-  "src/render/grid_scene.cpp:dtpp::buildGridSceneAtZero"
-)
+ALLOWED=()
 command -v ctags >/dev/null && ctags --version | grep -q "Universal Ctags" ||
   { echo "code_size_check: universal-ctags is missing (launch_scripts/install_deps.sh)"; exit 2; }
 

@@ -61,6 +61,39 @@ FactorTable cutTable(const FactorTable& table, const std::vector<bool>& cut, boo
   return FactorTable(std::move(kept_agents), std::move(values));
 }
 
+// 1-2. Weights and a maximum spanning forest (Kruskal on agent nodes 0..N-1, task nodes N..):
+// returns, per task and candidate bit, whether that edge is cut; records the cut edges in result.
+std::vector<std::vector<bool>> cutToForest(const FactorGraph& graph, BoundedMaxSumResult& result) {
+  const int num_agents = graph.numAgents();
+  const int num_tasks = graph.numTasks();
+  std::vector<Edge> edges;
+  for (int k = 0; k < num_tasks; ++k)
+    for (int b = 0; b < graph.table(k).size(); ++b)
+      edges.push_back(Edge{edgeWeight(graph.table(k), b), k, b, graph.candidatesOf(k)[b]});
+  std::stable_sort(edges.begin(), edges.end(), [](const Edge& x, const Edge& y) {
+    if (x.weight != y.weight) return x.weight > y.weight;
+    if (x.task != y.task) return x.task < y.task;
+    return x.agent < y.agent;
+  });
+  std::vector<int> parent(num_agents + num_tasks);
+  std::iota(parent.begin(), parent.end(), 0);
+  std::vector<std::vector<bool>> cut(num_tasks);
+  for (int k = 0; k < num_tasks; ++k) cut[k].assign(graph.table(k).size(), false);
+  for (const Edge& e : edges) {
+    const int a = findRoot(parent, e.agent);
+    const int t = findRoot(parent, num_agents + e.task);
+    if (a != t) {
+      parent[a] = t;
+    } else {
+      cut[e.task][e.bit] = true;
+      result.removed_weight += e.weight;
+      result.removed_edges.emplace_back(graph.taskId(e.task), graph.agentId(e.agent));
+    }
+  }
+  std::sort(result.removed_edges.begin(), result.removed_edges.end());
+  return cut;
+}
+
 }  // namespace
 
 double BoundedMaxSumResult::approximationRatio() const {
@@ -80,33 +113,8 @@ BoundedMaxSumResult BoundedMaxSumSolver::solve(const AllocationProblem& problem)
   const int num_agents = graph.numAgents();
   const int num_tasks = graph.numTasks();
 
-  // 1-2. Weights and a maximum spanning forest (Kruskal on agent nodes 0..N-1, task nodes N..).
-  std::vector<Edge> edges;
-  for (int k = 0; k < num_tasks; ++k)
-    for (int b = 0; b < graph.table(k).size(); ++b)
-      edges.push_back(Edge{edgeWeight(graph.table(k), b), k, b, graph.candidatesOf(k)[b]});
-  std::stable_sort(edges.begin(), edges.end(), [](const Edge& x, const Edge& y) {
-    if (x.weight != y.weight) return x.weight > y.weight;
-    if (x.task != y.task) return x.task < y.task;
-    return x.agent < y.agent;
-  });
-  std::vector<int> parent(num_agents + num_tasks);
-  std::iota(parent.begin(), parent.end(), 0);
-  std::vector<std::vector<bool>> cut(num_tasks);
-  for (int k = 0; k < num_tasks; ++k) cut[k].assign(graph.table(k).size(), false);
   BoundedMaxSumResult result;
-  for (const Edge& e : edges) {
-    const int a = findRoot(parent, e.agent);
-    const int t = findRoot(parent, num_agents + e.task);
-    if (a != t) {
-      parent[a] = t;
-    } else {
-      cut[e.task][e.bit] = true;
-      result.removed_weight += e.weight;
-      result.removed_edges.emplace_back(graph.taskId(e.task), graph.agentId(e.agent));
-    }
-  }
-  std::sort(result.removed_edges.begin(), result.removed_edges.end());
+  const std::vector<std::vector<bool>> cut = cutToForest(graph, result);
 
   // 3. The forest problem: cut candidates removed, cut factors minimized (and, for the relaxed
   // bound, maximized) over them.
