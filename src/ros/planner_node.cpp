@@ -140,6 +140,7 @@ struct PlannerNode::Impl {
         params(loadPlannerNodeParams(ParamLoader(pn))),
         models(scenario),
         library(models.planning, scenario.world, synthesisOptions(scenario.planner)) {
+    if (params.prefetch_steps > 0) library.startWorker(params.prefetch_steps);
     claim = std::make_unique<RobotClaim>(nh, params.transport.team, robot_id);
     cfg = params.transport;
     handshake = loadSubscriberHandshake(nh, pn);

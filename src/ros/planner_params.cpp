@@ -135,6 +135,9 @@ PlannerNodeParams loadPlannerNodeParams(const ParamLoader& p) {
     p.fail("robot_id", std::to_string(q.robot_id), "the scenario has no agent with this id");
   q.steps = p.get<int>("steps", defaultSteps(q.scenario));
   if (q.steps < 0) p.fail("steps", std::to_string(q.steps), "must be >= 0");
+  q.prefetch_steps = p.get<int>("prefetch_steps", 0);
+  if (q.prefetch_steps < 0 || q.prefetch_steps > 100000)
+    p.fail("prefetch_steps", std::to_string(q.prefetch_steps), "must be in [0, 100000]");
   readPlanner(p, q);
   readRuntime(p, q);
   readTransport(p, q);

@@ -27,6 +27,9 @@ struct PlannerNodeParams {
   Scenario scenario;
   AgentId robot_id = 0;  ///< ~robot_id (required, an agent of the scenario)
   int steps = 0;         ///< ~steps; default defaultSteps(scenario)
+  /// ~prefetch_steps: policies of the tasks of the next N steps synthesized on a worker thread
+  /// (PolicyLibrary::startWorker); 0 = in the step. Decisions do not depend on it.
+  int prefetch_steps = 0;
   /// ~seed, ~allocator, ~local_resolution; planner options from the scenario's planner section.
   ClosedLoopOptions loop;
   RuntimeOptions runtime;  ///< RuntimeOptions' defaults are the node's (auto start, rejoin)
