@@ -194,7 +194,7 @@ std::vector<double> beliefMarginals(const Belief& belief, int num_uncertain) {
 
 std::vector<TaskView> taskViews(const std::map<TaskId, ActiveTask>& tasks, Time t) {
   std::vector<TaskView> views;
-  for (const auto& [id, task] : tasks) views.push_back({id, task.task.goal, task.task.tf - t});
+  for (const auto& [id, task] : tasks) views.push_back({id, task.task.goal, task.task.tf - t, {}});
   return views;
 }
 
