@@ -65,7 +65,7 @@ TEST(GridScene, RobotsGoalsCommitmentsAndNextCells) {
   GridSceneState st = test::smallState();
   st.robots.push_back({4, RobotKind::kSegway, {0.5, 0.5}, 0.0, 9, Cell{1, 0}, 1});
   st.robots.push_back({2, RobotKind::kTurtlebot, {4.5, 2.5}, 0.0, std::nullopt, std::nullopt, 0});
-  st.tasks.push_back({9, {{4, 0}, {4, 1}}, 5});
+  st.tasks.push_back({9, {{4, 0}, {4, 1}}, 5, {}});
   const Scene s = buildGridScene(st);
   EXPECT_EQ(inNamespace(s, "goals").size(), 2u);
   const auto time_left = inNamespace(s, "goal_time_left");

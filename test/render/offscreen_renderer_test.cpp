@@ -192,7 +192,7 @@ TEST_F(OffscreenRendererTest, OutputIsDeterministic) {
   OffscreenRenderer a(options()), b(options());
   GridSceneState st = test::smallState(0.3, 0.6);
   st.robots.push_back({1, RobotKind::kTurtlebot, {0.5, 0.5}, 0.3, std::nullopt, Cell{1, 0}});
-  st.tasks.push_back({2, {{4, 0}}, 3});
+  st.tasks.push_back({2, {{4, 0}}, 3, {}});
   const Scene scene = buildGridScene(st);
   const CameraParams cam = defaultGridCamera(st, CameraMode::kOrbit);
   const Image first = a.render(scene, cam).image;
@@ -202,7 +202,7 @@ TEST_F(OffscreenRendererTest, OutputIsDeterministic) {
 
 TEST_F(OffscreenRendererTest, LabelsAndLegendAreDrawnWithText) {
   GridSceneState st = test::smallState();
-  st.tasks.push_back({2, {{4, 0}}, 3});
+  st.tasks.push_back({2, {{4, 0}}, 3, {}});
   SceneStyle no_text;
   no_text.legend = no_text.goal_labels = false;
   OffscreenRenderer r(options());

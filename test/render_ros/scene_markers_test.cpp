@@ -122,7 +122,7 @@ TEST(SceneMarkers, LiveStateFromCellsAndPoses) {
   b.position = Eigen::Vector2d(0.3, 4.2);
   b.cell = Cell{0, 0};  // the metric position wins
   b.yaw = 0.25;
-  const GridSceneState st = liveSceneState(sc, {}, {a, b}, {{7, {Cell{6, 2}}, 5}}, 3);
+  const GridSceneState st = liveSceneState(sc, {}, {a, b}, {{7, {Cell{6, 2}}, 5, {}}}, 3);
   ASSERT_EQ(st.robots.size(), 2u);
   EXPECT_EQ(st.robots[0].kind, RobotKind::kTurtlebot);
   EXPECT_EQ(st.robots[0].color_index, 1);  // rank in the scenario, not in the call
@@ -144,7 +144,7 @@ TEST(SceneMarkers, LiveStateFromCellsAndPoses) {
   outside.id = 1;
   outside.cell = Cell{7, 0};
   EXPECT_THROW(liveSceneState(sc, {}, {outside}, {}, 0), InputError);
-  EXPECT_THROW(liveSceneState(sc, {}, {}, {{1, {Cell{0, 5}}, 3}}, 0), InputError);
+  EXPECT_THROW(liveSceneState(sc, {}, {}, {{1, {Cell{0, 5}}, 3, {}}}, 0), InputError);
 }
 
 TEST(SceneMarkers, BeliefMarginalsAndTaskViews) {
