@@ -33,6 +33,7 @@
 #include "dtpp/ros/scene_markers.hpp"
 #include "dtpp/ros/subscriber_handshake.hpp"
 #include "dtpp/runtime/planner_runtime.hpp"
+#include "dtpp/runtime/team_wire.hpp"
 
 namespace dtpp {
 
@@ -58,13 +59,16 @@ nlohmann::json countersJson(const ChannelCounters& c) {
           {"sequence_gaps", c.sequence_gaps}};
 }
 
-// Publishes heartbeat_t from its own thread and transport, so that a planner busy synthesizing a
+// Publishes heartbeats from its own thread and transport, so that a planner busy synthesizing a
 // policy or solving Loc_res is not mistaken for a dead one. Silent while the runtime is joining.
 class HeartbeatThread {
  public:
   HeartbeatThread(TransportConfig config, LcmTransportOptions lcm, std::chrono::milliseconds period,
                   const PlannerRuntime& runtime)
-      : transport_(config, lcm), period_(period), runtime_(runtime) {
+      : transport_(config, lcm),
+        wire_(transport_, config.self_id),
+        period_(period),
+        runtime_(runtime) {
     thread_ = std::thread([this] { loop(); });
   }
   ~HeartbeatThread() {
@@ -76,18 +80,13 @@ class HeartbeatThread {
   void loop() {
     while (!stop_) {
       const RuntimeStatus s = runtime_.status();
-      if (s.member) {
-        dtpp_lcm::heartbeat_t hb{};
-        hb.step = std::max(0, s.step);
-        hb.phase = s.phase;
-        hb.cell = {s.cell.x, s.cell.y};
-        transport_.publish(hb);
-      }
+      if (s.member) wire_.publish(HeartbeatMessage{std::max(0, s.step), s.phase, s.cell});
       transport_.poll(period_);  // nothing subscribed: a sleep that keeps LCM serviced
     }
   }
 
   LcmTransport transport_;
+  TeamWire wire_;
   std::chrono::milliseconds period_;
   const PlannerRuntime& runtime_;
   std::atomic<bool> stop_{false};

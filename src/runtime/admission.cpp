@@ -66,11 +66,11 @@ void Admission::republish() {
 Joiner::Joiner(AgentId self, MessageStore& store, const Membership& membership, Options options)
     : self_(self), store_(store), membership_(membership), options_(std::move(options)) {}
 
-void Joiner::onTransfer(const dtpp_lcm::state_transfer_t& part) {
+void Joiner::onTransfer(const StateTransferPart& part) {
   if (joining_) {
     changed_ = assembler_.add(part) || changed_;
-  } else if (part.step == joined_step_ && part.header.sender == transfer_sender_) {
-    store_.wire().publish(TransferAck{part.step, part.header.sender});  // our ack was lost
+  } else if (part.step == joined_step_ && part.sender == transfer_sender_) {
+    store_.wire().publish(TransferAck{part.step, part.sender});  // our ack was lost
   }
 }
 

@@ -3,16 +3,12 @@
 
 #include "dtpp/runtime/planner_runtime.hpp"
 
-#include <dtpp_lcm/heartbeat_t.hpp>
-
 #include <algorithm>
 
 #include "dtpp/runtime/task_wire.hpp"
 #include "planner_runtime_impl.hpp"
 
 namespace dtpp {
-
-using Hb = dtpp_lcm::heartbeat_t;
 
 std::optional<DeathPoint> parseDeathPoint(const std::string& name) {
   if (name == "start") return DeathPoint::kStepStart;
@@ -74,7 +70,7 @@ void PlannerRuntime::Impl::subscribe() {
   h.task_ack = [this](const Peer& p, const TaskAck& m) { relay.onAck(p, m); };
   h.transfer_ack = [this](const Peer& p, const TransferAck& m) { admission.onTransferAck(p, m); };
   h.join = [this](const Peer& p, const JoinRequestMessage& m) { admission.onJoinRequest(p, m); };
-  h.transfer = [this](const dtpp_lcm::state_transfer_t& m) { joiner.onTransfer(m); };
+  h.transfer = [this](const Peer&, const StateTransferPart& m) { joiner.onTransfer(m); };
   wire.subscribe(std::move(h));
 }
 
@@ -92,7 +88,7 @@ void PlannerRuntime::Impl::republishPending() {
   admission.republish();
 }
 
-void PlannerRuntime::Impl::setPhase(std::int8_t phase) {
+void PlannerRuntime::Impl::setPhase(RobotPhase phase) {
   std::lock_guard<std::mutex> lock(status_mutex);
   st.step = cur;
   st.phase = phase;
@@ -126,7 +122,7 @@ bool PlannerRuntime::Impl::teamRunning() {
 // total_steps + 1 when the team is heard finishing meanwhile).
 Time PlannerRuntime::Impl::join() {
   joiner.begin();
-  setPhase(Hb::PHASE_IDLE);
+  setPhase(RobotPhase::kIdle);
   store.clear();
   admission.reset();
   const Time t = joiner.join(total_steps, state, assignment);

@@ -44,7 +44,7 @@ struct PlannerRuntime::Impl {
   void subscribe();
   void heartbeat();
   void republishPending();
-  void setPhase(std::int8_t phase);
+  void setPhase(RobotPhase phase);
   void countViolations(int n);
   void fault(Time t, DeathPoint point, const char* where);
   bool teamRunning();

@@ -1,5 +1,6 @@
 #include "dtpp/runtime/state_transfer.hpp"
 
+#include <set>
 #include <stdexcept>
 
 #include "dtpp/runtime/task_wire.hpp"
@@ -8,67 +9,46 @@ namespace dtpp {
 
 namespace {
 
-constexpr std::int32_t kNoTask = dtpp_lcm::state_transfer_t::NO_TASK;
-
-bool isSupplement(const dtpp_lcm::state_transfer_t& m) {
-  return m.task_digest == 0 && m.belief_digest >= 1 && m.belief.size() == 1;
-}
-
-// One fact about a robot carried by a supplement entry.
+// One fact about a robot carried by a supplement.
 struct Fact {
-  dtpp_lcm::cell_t cell;
-  std::int32_t commitment;
+  Cell cell;
+  std::optional<TaskId> arrived_at;
 };
 
 }  // namespace
 
-std::vector<dtpp_lcm::state_transfer_t> encodeStateTransfer(const RuntimeTeamState& state,
-                                                            const Assignment& assignment,
-                                                            AgentId receiver) {
-  dtpp_lcm::state_transfer_t main{};
+std::vector<StateTransferPart> encodeStateTransfer(const RuntimeTeamState& state,
+                                                   const Assignment& assignment, AgentId receiver) {
+  StateTransferPart main;
   main.receiver = receiver;
   main.step = state.time() + 1;
   main.task_digest = state.taskDigest();
-  main.belief_digest = state.stateDigest();
-  std::map<TaskId, dtpp_lcm::task_t> wire_tasks;
-  for (const auto& [id, active] : state.book().tasks()) {
-    wire_tasks[id] = toLcmTask(active.task);
-    main.tasks.push_back(wire_tasks[id]);
-  }
+  main.state_digest = state.stateDigest();
+  for (const auto& [id, active] : state.book().tasks()) main.tasks.push_back(active.task);
   for (int e = 0; e < state.belief().size(); ++e) main.belief.push_back(state.belief()[e]);
   std::map<AgentId, std::vector<Fact>> facts;
   for (const auto& [id, cell] : state.cells()) {
-    main.robots.push_back(id);
-    main.cells.push_back({cell.x, cell.y});
     auto a = assignment.find(id);
-    main.commitments.push_back(a != assignment.end() && a->second ? *a->second : kNoTask);
+    main.robots.push_back({id, cell, a != assignment.end() ? a->second : std::nullopt});
   }
   for (const auto& [task, active] : state.book().tasks())
-    for (AgentId r : active.arrived) {
-      const Cell& c = state.cells().at(r);
-      facts[r].push_back({{c.x, c.y}, task});
-    }
+    for (AgentId r : active.arrived) facts[r].push_back({state.cells().at(r), task});
   for (const auto& [id, possible] : state.departed())
-    for (const Cell& c : possible) facts[id].push_back({{c.x, c.y}, kNoTask});
-  std::vector<dtpp_lcm::state_transfer_t> parts{main};
+    for (const Cell& c : possible) facts[id].push_back({c, std::nullopt});
+  std::vector<StateTransferPart> parts{main};
   for (std::size_t j = 0;; ++j) {
-    dtpp_lcm::state_transfer_t s{};
+    StateTransferPart s;
     s.receiver = receiver;
     s.step = main.step;
-    s.task_digest = 0;
-    s.belief_digest = static_cast<std::int64_t>(j + 1);
-    s.belief = {1.0};
-    std::map<TaskId, dtpp_lcm::task_t> used;
+    s.index = static_cast<std::int64_t>(j + 1);
+    std::set<TaskId> used;
     for (const auto& [id, list] : facts) {
       if (j >= list.size()) continue;
-      s.robots.push_back(id);
-      s.cells.push_back(list[j].cell);
-      s.commitments.push_back(list[j].commitment);
-      if (list[j].commitment != kNoTask)
-        used[list[j].commitment] = wire_tasks.at(list[j].commitment);
+      s.facts.push_back({id, list[j].cell, list[j].arrived_at});
+      if (list[j].arrived_at) used.insert(*list[j].arrived_at);
     }
-    if (s.robots.empty()) break;
-    for (const auto& [id, t] : used) s.tasks.push_back(t);
+    if (s.facts.empty()) break;
+    for (TaskId id : used) s.tasks.push_back(state.book().tasks().at(id).task);
     parts.push_back(s);
   }
   return parts;
@@ -81,13 +61,13 @@ void StateTransferAssembler::clear() {
   supplements_.clear();
 }
 
-bool StateTransferAssembler::add(const dtpp_lcm::state_transfer_t& part) {
-  if (part.header.sender != sender_ || part.step != step_) {
+bool StateTransferAssembler::add(const StateTransferPart& part) {
+  if (part.sender != sender_ || part.step != step_) {
     clear();
-    sender_ = part.header.sender;
+    sender_ = part.sender;
     step_ = part.step;
   }
-  if (isSupplement(part)) return supplements_.insert_or_assign(part.belief_digest, part).second;
+  if (part.index > 0) return supplements_.insert_or_assign(part.index, part).second;
   const bool fresh = !main_;
   main_ = part;
   return fresh;
@@ -95,32 +75,30 @@ bool StateTransferAssembler::add(const dtpp_lcm::state_transfer_t& part) {
 
 bool StateTransferAssembler::tryRestore(RuntimeTeamState& state, Assignment& assignment) const {
   if (!main_ || main_->step < 1) return false;
-  const dtpp_lcm::state_transfer_t& m = *main_;
+  const StateTransferPart& m = *main_;
   std::map<AgentId, Cell> cells;
   Assignment commitments;
-  for (std::size_t i = 0; i < m.robots.size(); ++i) {
-    cells[m.robots[i]] = {m.cells[i].x, m.cells[i].y};
-    commitments[m.robots[i]] =
-        m.commitments[i] == kNoTask ? std::nullopt : std::optional<TaskId>(m.commitments[i]);
+  for (const TransferRobot& r : m.robots) {
+    cells[r.id] = r.cell;
+    commitments[r.id] = r.commitment;
   }
   std::map<TaskId, TaskWithArrivals> tasks;
-  for (const auto& t : m.tasks) tasks[t.id].task = fromLcmTask(t);
+  for (const TaskSpec& t : m.tasks) tasks[t.id].task = t;
   std::map<AgentId, std::vector<Cell>> departed;
   for (const auto& [j, s] : supplements_) {
     (void)j;
-    for (std::size_t i = 0; i < s.robots.size(); ++i) {
-      const AgentId r = s.robots[i];
+    for (const TransferFact& f : s.facts) {
+      const AgentId r = f.robot;
       auto c = cells.find(r);
       if (c == cells.end()) return false;
-      const Cell cell{s.cells[i].x, s.cells[i].y};
-      if (s.commitments[i] != kNoTask) {
-        auto k = tasks.find(s.commitments[i]);
+      if (f.arrived_at) {
+        auto k = tasks.find(*f.arrived_at);
         if (k == tasks.end()) return false;
         k->second.arrived.insert(r);
-      } else if (cell == c->second) {
-        departed[r].insert(departed[r].begin(), cell);
+      } else if (f.cell == c->second) {
+        departed[r].insert(departed[r].begin(), f.cell);
       } else {
-        departed[r].push_back(cell);
+        departed[r].push_back(f.cell);
       }
     }
   }
@@ -141,7 +119,7 @@ bool StateTransferAssembler::tryRestore(RuntimeTeamState& state, Assignment& ass
   } catch (const std::exception&) {
     return false;  // inconsistent or incomplete (e.g. a departed robot's cell not yet known)
   }
-  if (rebuilt.taskDigest() != m.task_digest || rebuilt.stateDigest() != m.belief_digest)
+  if (rebuilt.taskDigest() != m.task_digest || rebuilt.stateDigest() != m.state_digest)
     return false;
   state = rebuilt;
   assignment = commitments;

@@ -1,7 +1,5 @@
 // The step of PlannerRuntime, in the order of the numbered steps of planner_runtime.hpp.
 
-#include <dtpp_lcm/heartbeat_t.hpp>
-
 #include <algorithm>
 
 #include "dtpp/core/error.hpp"
@@ -10,8 +8,6 @@
 #include "planner_runtime_impl.hpp"
 
 namespace dtpp {
-
-using Hb = dtpp_lcm::heartbeat_t;
 
 namespace {
 bool contains(const std::vector<AgentId>& c, AgentId id) {
@@ -48,7 +44,7 @@ bool PlannerRuntime::Impl::step(Time t, int steps, StepEvidence& last,
     if (membership.lowest() == self && t == 0 && rt.external_start_wait.count() > 0)
       relay.awaitFirstOffer(rt.external_start_wait, rt.task_settle);
     if (relay.announceOffered(t)) {
-      setPhase(Hb::PHASE_IDLE);
+      setPhase(RobotPhase::kIdle);
       relay.awaitAcks(t, proposal);
     }
   }
@@ -99,7 +95,7 @@ std::variant<StepAgreement, StepInterrupt> PlannerRuntime::Impl::attempt(
     const RuntimeTeamState& snapshot, RuntimeStepRecord& rec) {
   StepAgreement out;
   // 2. Barrier.
-  setPhase(Hb::PHASE_BARRIER);
+  setPhase(RobotPhase::kBarrier);
   auto members = membership.barrier(t, proposal, evidence);
   if (auto* stop = std::get_if<StepInterrupt>(&members)) return *stop;
   out.members = std::get<std::set<AgentId>>(members);
@@ -153,7 +149,7 @@ void PlannerRuntime::Impl::commit(Time t, const StepAgreement& agreed, RuntimeSt
 // member, a member gone or a member at the next barrier ends it.
 std::variant<AllocationResult, StepInterrupt> PlannerRuntime::Impl::allocate(
     Time t, const std::set<AgentId>& v, const AllocationProblem& problem) {
-  setPhase(Hb::PHASE_MAXSUM);
+  setPhase(RobotPhase::kMaxSum);
   if (options.planner.allocator != AllocatorKind::kMaxSum) return planner.allocate(problem);
   const FactorGraph graph(problem);
   MaxSumAgent agent(graph, self, options.planner.max_sum);
@@ -189,7 +185,7 @@ std::variant<AllocationResult, StepInterrupt> PlannerRuntime::Impl::allocate(
 // robot admitted at t + 1.
 std::variant<std::optional<AgentId>, StepInterrupt> PlannerRuntime::Impl::ready(
     Time t, const std::set<AgentId>& v) {
-  setPhase(Hb::PHASE_RESOLUTION);
+  setPhase(RobotPhase::kResolution);
   const ReadyMessage mine{t, self, admission.choose(v, state)};
   store.put(mine);
   store.send(TeamChannel::kAck, t, kReadyRound, [this, mine] { wire.publish(mine); });
@@ -270,7 +266,7 @@ ActionId PlannerRuntime::Impl::resolveAction(Time t, const Assignment& a, int* h
 
 // 7. Command the robot and wait until it has arrived and observed.
 RobotArrival PlannerRuntime::Impl::execute(Time t, ActionId a) {
-  setPhase(Hb::PHASE_EXECUTING);
+  setPhase(RobotPhase::kExecuting);
   const Cell from = state.cells().at(self);
   const Cell target = actionTarget(from, a);
   robot.command(t, from, a, state.scenario().world.inside(target) ? target : from);
@@ -284,7 +280,7 @@ RobotArrival PlannerRuntime::Impl::execute(Time t, ActionId a) {
 // A last barrier nobody applies: once every member has reached it, nobody still waits for a
 // message of ours. Then linger briefly for peers that missed our barrier (best effort).
 void PlannerRuntime::Impl::finish(Time done, const Cell& cell) {
-  setPhase(Hb::PHASE_IDLE);
+  setPhase(RobotPhase::kIdle);
   const std::set<AgentId>& view = membership.view();
   BarrierMessage b;
   b.step = done;

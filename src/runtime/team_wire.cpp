@@ -6,6 +6,7 @@
 #include <dtpp_lcm/join_request_t.hpp>
 #include <dtpp_lcm/maxsum_batch_t.hpp>
 #include <dtpp_lcm/resolution_t.hpp>
+#include <dtpp_lcm/state_transfer_t.hpp>
 #include <dtpp_lcm/task_announce_t.hpp>
 
 #include <climits>
@@ -17,6 +18,14 @@ namespace dtpp {
 namespace {
 
 constexpr std::int32_t kNoTask = INT32_MIN;
+
+using Hb = dtpp_lcm::heartbeat_t;
+static_assert(Hb::PHASE_IDLE == static_cast<std::int8_t>(RobotPhase::kIdle) &&
+                  Hb::PHASE_BARRIER == static_cast<std::int8_t>(RobotPhase::kBarrier) &&
+                  Hb::PHASE_MAXSUM == static_cast<std::int8_t>(RobotPhase::kMaxSum) &&
+                  Hb::PHASE_RESOLUTION == static_cast<std::int8_t>(RobotPhase::kResolution) &&
+                  Hb::PHASE_EXECUTING == static_cast<std::int8_t>(RobotPhase::kExecuting),
+              "RobotPhase travels as heartbeat_t::PHASE_*");
 
 Peer peerOf(const dtpp_lcm::header_t& h) {
   return {h.sender, h.incarnation};
@@ -125,6 +134,58 @@ void subscribeAccepted(TeamTransport& t, const TeamHandlers& h, Deliver deliver)
 
 }  // namespace
 
+// Supplements are told apart by task_digest 0, belief_digest = index >= 1 and belief {1}.
+dtpp_lcm::state_transfer_t toWire(const StateTransferPart& p) {
+  using S = dtpp_lcm::state_transfer_t;
+  S m{};
+  m.receiver = p.receiver;
+  m.step = p.step;
+  for (const TaskSpec& t : p.tasks) m.tasks.push_back(toLcmTask(t));
+  const auto add = [&m](AgentId id, const Cell& c, const std::optional<TaskId>& task) {
+    m.robots.push_back(id);
+    m.cells.push_back(toWire(c));
+    m.commitments.push_back(task ? *task : S::NO_TASK);
+  };
+  if (p.index == 0) {
+    m.task_digest = p.task_digest;
+    m.belief_digest = p.state_digest;
+    m.belief = p.belief;
+    for (const TransferRobot& r : p.robots) add(r.id, r.cell, r.commitment);
+  } else {
+    m.task_digest = 0;
+    m.belief_digest = p.index;
+    m.belief = {1.0};
+    for (const TransferFact& f : p.facts) add(f.robot, f.cell, f.arrived_at);
+  }
+  return m;
+}
+
+StateTransferPart fromWire(const dtpp_lcm::state_transfer_t& m) {
+  using S = dtpp_lcm::state_transfer_t;
+  StateTransferPart p;
+  p.sender = m.header.sender;
+  p.receiver = m.receiver;
+  p.step = m.step;
+  for (const auto& t : m.tasks) p.tasks.push_back(fromLcmTask(t));
+  const bool supplement = m.task_digest == 0 && m.belief_digest >= 1 && m.belief.size() == 1;
+  for (std::size_t i = 0; i < m.robots.size(); ++i) {
+    const std::optional<TaskId> task =
+        m.commitments[i] == S::NO_TASK ? std::nullopt : std::optional<TaskId>(m.commitments[i]);
+    if (supplement)
+      p.facts.push_back({m.robots[i], fromWire(m.cells[i]), task});
+    else
+      p.robots.push_back({m.robots[i], fromWire(m.cells[i]), task});
+  }
+  if (supplement) {
+    p.index = m.belief_digest;
+  } else {
+    p.task_digest = m.task_digest;
+    p.state_digest = m.belief_digest;
+    p.belief = m.belief;
+  }
+  return p;
+}
+
 TeamWire::TeamWire(TeamTransport& transport, AgentId self) : transport_(transport), self_(self) {}
 
 void TeamWire::subscribe(TeamHandlers h) {
@@ -150,7 +211,8 @@ void TeamWire::subscribe(TeamHandlers h) {
                                       {m.actions.begin(), m.actions.end()}});
   });
   subscribeAccepted<dtpp_lcm::heartbeat_t>(transport_, h, [h](const dtpp_lcm::heartbeat_t& m) {
-    if (h.heartbeat) h.heartbeat(peerOf(m.header), {m.step, m.phase, fromWire(m.cell)});
+    if (h.heartbeat)
+      h.heartbeat(peerOf(m.header), {m.step, static_cast<RobotPhase>(m.phase), fromWire(m.cell)});
   });
   transport_.subscribe<dtpp_lcm::join_request_t>([h](const dtpp_lcm::join_request_t& m) {
     if (!h.join) return;
@@ -167,7 +229,7 @@ void TeamWire::subscribe(TeamHandlers h) {
                                                  h.announcement(peerOf(m.header), a);
                                                });
   transport_.subscribe<dtpp_lcm::state_transfer_t>([h, self](const dtpp_lcm::state_transfer_t& m) {
-    if (m.receiver == self && h.transfer) h.transfer(m);
+    if (m.receiver == self && h.transfer) h.transfer(peerOf(m.header), fromWire(m));
   });
   subscribeAccepted<dtpp_lcm::ack_t>(
       transport_, h, [h, self](const dtpp_lcm::ack_t& m) { dispatchAck(m, self, h); });
@@ -225,7 +287,7 @@ void TeamWire::publish(const ResendRequest& m) {
 void TeamWire::publish(const HeartbeatMessage& m) {
   dtpp_lcm::heartbeat_t hb{};
   hb.step = m.step;
-  hb.phase = m.phase;
+  hb.phase = static_cast<std::int8_t>(m.phase);
   hb.cell = toWire(m.cell);
   transport_.publish(hb);
 }
@@ -258,8 +320,8 @@ void TeamWire::publish(const JoinRequestMessage& m) {
   transport_.publish(j);
 }
 
-void TeamWire::publish(const dtpp_lcm::state_transfer_t& part) {
-  transport_.publish(part);
+void TeamWire::publish(const StateTransferPart& part) {
+  transport_.publish(toWire(part));
 }
 
 }  // namespace dtpp

@@ -6,8 +6,10 @@
 
 #include <random>
 
+#include "dtpp/comm/message_checks.hpp"
 #include "dtpp/core/task_synthesis.hpp"
 #include "dtpp/runtime/state_transfer.hpp"
+#include "dtpp/runtime/team_wire.hpp"
 
 namespace dtpp {
 namespace {
@@ -73,7 +75,7 @@ TEST(StateTransfer, RebuildsTheStateOnlyWhenComplete) {
   StateTransferAssembler assembler;
   Assignment got;
   for (size_t i = 0; i < parts.size(); ++i) {
-    parts[i].header.sender = 1;
+    parts[i].sender = 1;
     EXPECT_FALSE(assembler.tryRestore(joiner, got)) << "complete after " << i << " parts";
     EXPECT_TRUE(assembler.add(parts[i]));
     EXPECT_FALSE(assembler.add(parts[i]));  // a repeat is not new
@@ -110,6 +112,46 @@ TEST(StateTransfer, RejectsATamperedPart) {
   Assignment got;
   EXPECT_FALSE(assembler.tryRestore(joiner, got));
   EXPECT_EQ(joiner.time(), 0);
+}
+
+std::vector<std::uint8_t> bytesOf(dtpp_lcm::state_transfer_t m) {
+  normalizeCounts(m);
+  std::vector<std::uint8_t> buf(static_cast<std::size_t>(m.getEncodedSize()));
+  m.encode(buf.data(), 0, static_cast<int>(buf.size()));
+  return buf;
+}
+
+// The parts as they travel in state_transfer_t (team_wire): re-encoding a received part gives the
+// same bytes, and the received parts rebuild the state as the domain parts do.
+TEST(StateTransfer, PartsSurviveTheWire) {
+  Fixture f;
+  RuntimeTeamState original(f.scenario, f.execution, f.library, 9, true);
+  original.begin();
+  for (int k = 0; k < 6; ++k) original.apply(inputsAt(original, k));
+  const Assignment assignment{{1, 1}, {2, std::nullopt}};
+  const auto parts = encodeStateTransfer(original, assignment, 3);
+  ASSERT_GE(parts.size(), 3u);
+  RuntimeTeamState joiner(f.scenario, f.execution, f.library, 9, true);
+  StateTransferAssembler assembler;
+  for (const auto& p : parts) {
+    dtpp_lcm::state_transfer_t wire = toWire(p);
+    wire.header.sender = 2;
+    const StateTransferPart back = fromWire(wire);
+    EXPECT_EQ(back.sender, 2);
+    EXPECT_EQ(back.index, p.index);
+    EXPECT_EQ(back.facts.size(), p.facts.size());
+    EXPECT_EQ(back.robots.size(), p.robots.size());
+    dtpp_lcm::state_transfer_t again = toWire(back);
+    again.header = wire.header;
+    EXPECT_EQ(bytesOf(again), bytesOf(wire)) << "part " << p.index;
+    EXPECT_TRUE(assembler.add(back));
+  }
+  Assignment got;
+  ASSERT_TRUE(assembler.tryRestore(joiner, got));
+  EXPECT_EQ(assembler.sender(), 2);
+  EXPECT_EQ(joiner.taskDigest(), original.taskDigest());
+  EXPECT_EQ(joiner.stateDigest(), original.stateDigest());
+  EXPECT_EQ(joiner.departed(), original.departed());
 }
 
 }  // namespace

@@ -46,7 +46,7 @@ class Admission {
   struct Outgoing {
     AgentId receiver = 0;
     Time step = 0;
-    std::vector<dtpp_lcm::state_transfer_t> parts;
+    std::vector<StateTransferPart> parts;
     bool acked = false;
   };
   AgentId self_;
@@ -69,7 +69,7 @@ class Joiner {
 
   bool joining() const { return joining_; }
   /// Called with every transfer part addressed to us.
-  void onTransfer(const dtpp_lcm::state_transfer_t& part);
+  void onTransfer(const StateTransferPart& part);
   /// Sets joining and forgets any transfer in progress.
   void begin();
   /// Polls, sending JOIN every join period, until a transfer restores `state` and `assignment`

@@ -43,6 +43,7 @@
 #include "dtpp/runtime/robot_link.hpp"
 #include "dtpp/runtime/runtime_clock.hpp"
 #include "dtpp/runtime/runtime_team_state.hpp"
+#include "dtpp/runtime/team_messages.hpp"
 
 namespace dtpp {
 
@@ -124,7 +125,7 @@ struct RuntimeStepRecord {
 /// Thread-safe summary for heartbeat threads and monitoring.
 struct RuntimeStatus {
   Time step = 0;
-  std::int8_t phase = 0;  ///< dtpp_lcm::heartbeat_t::PHASE_*
+  RobotPhase phase = RobotPhase::kIdle;
   Cell cell;
   bool member = false;  ///< false while joining (then no heartbeats may be sent)
   int restarts = 0;

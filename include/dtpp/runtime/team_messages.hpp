@@ -97,10 +97,54 @@ struct JoinRequestMessage {
   std::optional<Cell> cell;
 };
 
+/// What a robot is doing, as its heartbeat and status report it.
+enum class RobotPhase : std::int8_t {
+  kIdle = 0,        ///< not yet part of a step (starting, joining)
+  kBarrier = 1,     ///< waiting at the step barrier
+  kMaxSum = 2,      ///< running max-sum
+  kResolution = 3,  ///< running or waiting for local resolution
+  kExecuting = 4,   ///< moving to its target cell
+};
+
 struct HeartbeatMessage {
   Time step = 0;
-  std::int8_t phase = 0;
+  RobotPhase phase = RobotPhase::kIdle;
   Cell cell;
+};
+
+/// A robot in a state transfer's main part.
+struct TransferRobot {
+  AgentId id = 0;
+  Cell cell;
+  std::optional<TaskId> commitment;  ///< its commitment decided at the transferred step
+};
+
+/// One extra fact about a robot in a state transfer's supplement: it has arrived at task
+/// `arrived_at` (and stands in `cell`), or, without a task, it has left the team and may occupy
+/// `cell` (its main-part cell among them: that fact says it has left).
+struct TransferFact {
+  AgentId robot = 0;
+  Cell cell;
+  std::optional<TaskId> arrived_at;
+};
+
+/// One part of a state transfer (state_transfer.hpp): the main part (index 0) carries the state
+/// without arrivals and departures, supplement j >= 1 the j-th extra fact of each robot that has
+/// one. Every part of a transfer has the same sender, receiver and step.
+struct StateTransferPart {
+  AgentId sender = 0;  ///< filled on receipt
+  AgentId receiver = 0;
+  Time step = 0;           ///< the step the receiver takes part from (transferred state's time + 1)
+  std::int64_t index = 0;  ///< 0: main part; j >= 1: the j-th supplement
+  /// The tasks the part names: the task set (main), the tasks of its arrivals (supplement).
+  std::vector<TaskSpec> tasks;
+  // Main part only.
+  std::int64_t task_digest = 0;
+  std::int64_t state_digest = 0;
+  std::vector<double> belief;
+  std::vector<TransferRobot> robots;
+  // Supplement only, at most one per robot.
+  std::vector<TransferFact> facts;
 };
 
 /// Why a wait inside a step ended early: the member set shrank before the commit (restart the

@@ -1,9 +1,10 @@
 #pragma once
 // The edge between the runtime's domain messages (team_messages.hpp) and the generated LCM
-// structs: the only file of the runtime that reads or fills dtpp_lcm fields (state transfers
-// aside, whose encoding is state_transfer.hpp). ack_t carries four kinds of small messages (ready,
-// re-send request, task ack, transfer ack), each in its own fields; here each becomes its own
-// struct.
+// structs: with task_wire.hpp, the only file of the runtime that reads or fills dtpp_lcm fields.
+// ack_t carries four kinds of small messages (ready, re-send request, task ack, transfer ack),
+// each in its own fields; here each becomes its own struct. A state transfer part travels in
+// state_transfer_t, whose fields a supplement overloads (task_digest 0, belief_digest = its index,
+// belief {1}, commitment NO_TASK for a departure cell); here that becomes StateTransferPart.
 
 #include <functional>
 
@@ -30,8 +31,13 @@ struct TeamHandlers {
   std::function<void(const Peer&, const TransferAck&)> transfer_ack;
   std::function<void(const Peer&, const JoinRequestMessage&)> join;
   /// Only parts addressed to this robot.
-  std::function<void(const dtpp_lcm::state_transfer_t&)> transfer;
+  std::function<void(const Peer&, const StateTransferPart&)> transfer;
 };
+
+/// A state transfer part as it travels (counts left to the transport) and back; fromWire fills
+/// the sender from the header and sorts task candidates (fromLcmTask).
+dtpp_lcm::state_transfer_t toWire(const StateTransferPart& part);
+StateTransferPart fromWire(const dtpp_lcm::state_transfer_t& part);
 
 class TeamWire {
  public:
@@ -54,7 +60,7 @@ class TeamWire {
   void publish(const TaskAck& m);
   void publish(const TransferAck& m);
   void publish(const JoinRequestMessage& m);
-  void publish(const dtpp_lcm::state_transfer_t& part);
+  void publish(const StateTransferPart& part);
 
   /// What a receiver of `self`'s own batch reads of it (the entries addressed to `self`).
   static MaxSumRound ownView(const MaxSumRound& round, const FactorGraph& graph, AgentId self);
