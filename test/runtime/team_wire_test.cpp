@@ -72,5 +72,51 @@ TEST(TeamWire, AckMeaningsArriveApart) {
   EXPECT_EQ(r.members, (std::vector<AgentId>{1, 2}));
 }
 
+// Heartbeats keep their phase and cell; a state transfer part reaches only its receiver, with
+// the sender filled from the header.
+TEST(TeamWire, HeartbeatsAndTransferPartsArrive) {
+  auto bus = std::make_shared<MemoryBus>();
+  const std::vector<AgentId> agents{1, 2, 3};
+  MemoryTransport a(bus, test::RobotParts::config(1, agents));
+  MemoryTransport b(bus, test::RobotParts::config(2, agents));
+  TeamWire wa(a, 1), wb(b, 2);
+  std::vector<HeartbeatMessage> beats;
+  std::vector<StateTransferPart> parts;
+  TeamHandlers h;
+  h.heartbeat = [&](const Peer&, const HeartbeatMessage& m) { beats.push_back(m); };
+  h.transfer = [&](const Peer&, const StateTransferPart& m) { parts.push_back(m); };
+  wb.subscribe(h);
+  StateTransferPart other;
+  other.receiver = 3;
+  other.step = 4;
+  wa.publish(other);
+  StateTransferPart supplement;
+  supplement.receiver = 2;
+  supplement.step = 4;
+  supplement.index = 2;
+  supplement.facts = {{1, {0, 0}, TaskId{5}}, {3, {2, 1}, std::nullopt}};
+  TaskSpec task;
+  task.id = 5;
+  task.t0 = 0;
+  task.tf = 10;
+  task.goal = {{0, 0}};
+  task.reward = {1.0};
+  supplement.tasks = {task};  // the task its arrival names
+  wa.publish(supplement);
+  wa.publish(HeartbeatMessage{4, RobotPhase::kResolution, {2, 3}});
+  ASSERT_TRUE(b.spinUntil([&] { return !beats.empty(); }, std::chrono::seconds(5)));
+  EXPECT_EQ(beats[0].phase, RobotPhase::kResolution);
+  EXPECT_EQ(beats[0].cell, (Cell{2, 3}));
+  ASSERT_EQ(parts.size(), 1u);
+  EXPECT_EQ(parts[0].sender, 1);
+  EXPECT_EQ(parts[0].index, 2);
+  ASSERT_EQ(parts[0].facts.size(), 2u);
+  EXPECT_EQ(parts[0].facts[0].arrived_at, std::optional<TaskId>(5));
+  EXPECT_EQ(parts[0].facts[1].robot, 3);
+  EXPECT_EQ(parts[0].facts[1].cell, (Cell{2, 1}));
+  EXPECT_EQ(parts[0].facts[1].arrived_at, std::nullopt);
+  EXPECT_TRUE(parts[0].robots.empty());
+}
+
 }  // namespace
 }  // namespace dtpp
