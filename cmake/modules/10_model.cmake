@@ -6,8 +6,9 @@ dtpp_gtests(DIR test/core/model LIBS dtpp_model)
 dtpp_tool(NAME dtpp_policy SOURCE src/tools/dtpp_policy_main.cpp
           LIBS dtpp_model CLI11::CLI11 nlohmann_json::nlohmann_json)
 dtpp_bench(NAME bench_policy SOURCE bench/policy_bench.cpp LIBS dtpp_model)
-# The scaling bench runs the closed loop too (dtpp_loop is defined by 70_loop, resolved later).
-if(NOT DTPP_MODULES OR "70_loop" IN_LIST DTPP_MODULES)
+# The scaling bench runs the closed loop and the in-process team too (dtpp_loop, dtpp_runtime:
+# defined by 70_loop and 80_runtime, resolved later).
+if(NOT DTPP_MODULES OR ("70_loop" IN_LIST DTPP_MODULES AND "80_runtime" IN_LIST DTPP_MODULES))
   dtpp_bench(NAME bench_scaling SOURCE bench/scaling_bench.cpp
-             LIBS dtpp_loop CLI11::CLI11 nlohmann_json::nlohmann_json)
+             LIBS dtpp_runtime dtpp_loop CLI11::CLI11 nlohmann_json::nlohmann_json)
 endif()
