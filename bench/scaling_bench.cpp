@@ -25,6 +25,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <deque>
@@ -253,9 +254,12 @@ struct RobotSteps {  // one robot's per-step figures
   std::vector<double> cpu, wall;
   std::vector<int> synthesized;
   std::vector<std::uint64_t> bytes, msgs, hb_bytes, hb_msgs, maxsum_bytes, rx_bytes;
+  std::array<std::uint64_t, kNumTeamChannels> channel_bytes{}, channel_msgs{};  // whole run
   int mismatches = 0;
   std::string error;
 };
+
+int g_resend_ms = 20;  // RuntimeOptions::resend_period of the team (--team-resend-ms)
 
 void runRobot(const Scenario& s, const ScenarioModels& m, KinematicWorld& world,
               const std::shared_ptr<MemoryBus>& bus, AgentId id, int steps, RobotSteps& out) {
@@ -279,6 +283,7 @@ void runRobot(const Scenario& s, const ScenarioModels& m, KinematicWorld& world,
     r.member_timeout = std::chrono::milliseconds(900000);
     r.startup_timeout = std::chrono::milliseconds(900000);
     r.start = StartMode::kFresh;
+    r.resend_period = std::chrono::milliseconds(g_resend_ms);
     PlannerRuntime planner(s, m.planning, m.execution, library, id, transport, link, o, r);
     TransportStats last = transport.stats();
     double cpu = threadCpu();
@@ -300,6 +305,10 @@ void runRobot(const Scenario& s, const ScenarioModels& m, KinematicWorld& world,
       last = now, cpu = threadCpu(), made = library.newPolicies();
     });
     out.mismatches = planner.digestMismatches();
+    for (TeamChannel c : kAllTeamChannels) {
+      out.channel_bytes[channelIndex(c)] = transport.stats()[c].published_bytes;
+      out.channel_msgs[channelIndex(c)] = transport.stats()[c].published;
+    }
   } catch (const std::exception& e) {
     out.error = e.what();
   }
@@ -351,6 +360,16 @@ nlohmann::json summarizeTeam(const std::string& label, const std::vector<RobotSt
                       {"maxsum_bytes_per_robot_step", meanOf(maxsum)},
                       {"received_bytes_per_robot_step", meanOf(rx)}};
   j["team_bytes_per_step"] = n * meanOf(bytes);
+  j["resend_period_ms"] = g_resend_ms;
+  nlohmann::json per = nlohmann::json::object();  // per channel, per robot-step
+  for (TeamChannel c : kAllTeamChannels) {
+    double b = 0, k = 0;
+    for (const RobotSteps& r : rs)
+      b += r.channel_bytes[channelIndex(c)], k += r.channel_msgs[channelIndex(c)];
+    per[teamChannelName(0, c).substr(7)] = {{"bytes", b / std::max<size_t>(1, all.size())},
+                                            {"msgs", k / std::max<size_t>(1, all.size())}};
+  }
+  j["per_channel_per_robot_step"] = per;
   std::printf(
       "| %s | %d | %d | %.1f | %.2f | %.1f | %.0f | %.0f | %.1f | %.0f | %.1f | %.0f | %.0f | %.0f "
       "| %d / %d |\n",
@@ -437,6 +456,7 @@ int main(int argc, char** argv) {
   app.add_option("--team-tasks", team_tasks, "live tasks of each decentralized team");
   app.add_option("--team-robots", team_robots, "team sizes, comma-separated");
   app.add_option("--team-maps", team_maps, "maps: side of a random map or 'warehouse'");
+  app.add_option("--team-resend-ms", g_resend_ms, "the team's resend period (default 20 ms)");
   CLI11_PARSE(app, argc, argv);
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   nlohmann::json out = {{"synthesis", nlohmann::json::array()},
