@@ -65,7 +65,9 @@ def plot_loop(b, loop):
 def by_map(team):
     maps = {}
     for row in team:
-        maps.setdefault(row['case'], []).append(row)
+        resend = row.get('resend_period_ms', 20)
+        name = row['case'] + ('' if resend == 20 else ', %d ms resends' % resend)
+        maps.setdefault(name, []).append(row)
     return maps
 
 
@@ -93,7 +95,7 @@ def plot_team(c, d, team):
     c.set_ylabel('bytes published per step')
     c.set_title('bytes per step: per robot (solid), whole team (dotted)')
     d.set_ylabel('thread CPU ms per robot per step')
-    d.set_title('per-robot CPU: steady median (solid), mean with synthesis (dotted)')
+    d.set_title('CPU per robot-step: steady median (solid), with synthesis (dotted)')
 
 
 def main():
