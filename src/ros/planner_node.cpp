@@ -158,7 +158,8 @@ struct PlannerNode::Impl {
     for (const AgentSpec& a : scenario.agents) cfg.limits.agents.push_back(a.id);
     cfg.limits.grid_width = scenario.world.width();
     cfg.limits.grid_height = scenario.world.height();
-    cfg.limits.num_observations = 1 << scenario.world.numUncertain();
+    // Observations carry every environment component: uncertain cells, then goal candidates.
+    cfg.limits.num_observations = 1 << scenario.world.numEnvComponents();
     cfg.loss.seed = static_cast<std::uint64_t>(robot_id) * 7919 + params.loop.seed;
     transport = std::make_unique<LcmTransport>(cfg, params.lcm);
     ros_conv::requireAxisAligned(scenario.frame, scenario.source_file);
