@@ -62,6 +62,11 @@ dtpp_lcm::task_t randomTask(const MessageLimits& lim, std::mt19937_64& rng, std:
   for (int i = 0; i < levels; ++i) t.reward.push_back(uniformReal(rng, 0.0, 20.0));
   t.candidates = randomAgentSet(lim, rng, std::min(lim.max_team_size, 4));
   std::shuffle(t.candidates.begin(), t.candidates.end(), rng);  // any order is valid
+  const int num_goal_candidates = std::min(lim.num_goal_candidates, 4);
+  for (int j = 0; j < num_goal_candidates; ++j)
+    if (uniformInt(rng, 0, 1)) t.goal_candidates.push_back(static_cast<std::int16_t>(j));
+  std::shuffle(t.goal_candidates.begin(), t.goal_candidates.end(), rng);
+  t.secondary = static_cast<std::int8_t>(uniformInt(rng, 0, 1));
   normalizeCounts(t);
   return t;
 }

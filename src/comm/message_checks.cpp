@@ -67,7 +67,7 @@ const char* checkCell(const dtpp_lcm::cell_t& c, const MessageLimits& lim) {
 const char* checkTask(const dtpp_lcm::task_t& t, const MessageLimits& lim) {
   if (t.id == kNoTask) return "task.id is NO_TASK";
   if (t.t0 < 0 || t.tf < t.t0 || t.tf > lim.max_step) return "task.t0/tf out of range";
-  if (!countOk(t.num_goal, t.goal, lim.max_goal_cells, 1)) return "task.num_goal";
+  if (!countOk(t.num_goal, t.goal, lim.max_goal_cells)) return "task.num_goal";
   for (const auto& c : t.goal) {
     if (checkCell(c, lim)) return "task.goal cell outside the grid";
   }
@@ -75,6 +75,19 @@ const char* checkTask(const dtpp_lcm::task_t& t, const MessageLimits& lim) {
   if (!allFinite(t.reward)) return "task.reward not finite";
   if (!countOk(t.num_candidates, t.candidates, lim.max_team_size)) return "task.num_candidates";
   if (!idsUniqueAllowed(t.candidates, lim)) return "task.candidates unknown or repeated";
+  if (!countOk(t.num_goal_candidates, t.goal_candidates, lim.num_goal_candidates))
+    return "task.num_goal_candidates";
+  if (t.goal.empty() && t.goal_candidates.empty())
+    return "task.num_goal: no goal cell and no goal candidate";
+  for (std::size_t i = 0; i < t.goal_candidates.size(); ++i) {
+    const int j = t.goal_candidates[i];
+    if (j < 0 || j >= lim.num_goal_candidates) return "task.goal_candidates out of range";
+    for (std::size_t k = 0; k < i; ++k)
+      if (t.goal_candidates[k] == j) return "task.goal_candidates repeated";
+  }
+  if (t.secondary != dtpp_lcm::task_t::SECONDARY_MOVES &&
+      t.secondary != dtpp_lcm::task_t::SECONDARY_TIME)
+    return "task.secondary unknown";
   return nullptr;
 }
 
@@ -237,6 +250,7 @@ void normalizeCounts(dtpp_lcm::task_t& t) {
   t.num_goal = wireCount(t.goal.size());
   t.num_reward = wireCount(t.reward.size());
   t.num_candidates = wireCount(t.candidates.size());
+  t.num_goal_candidates = wireCount(t.goal_candidates.size());
 }
 
 void normalizeCounts(dtpp_lcm::barrier_t& m) {

@@ -61,6 +61,25 @@ void checkCell(const Trace& trace, const TraceRecord& rec, const GridWorld& w, c
                          std::to_string(w.height()) + " grid");
 }
 
+// A task's uncertain goal candidates, drawn with opacity = the recorded belief that the goal is
+// there (a trace without goal_belief, e.g. an old one, draws them at their prior).
+void appendGoalCandidates(const Trace& trace, const TraceRecord& rec, const GridWorld& w,
+                          size_t task, TaskView& tv) {
+  const std::vector<int>& cands = rec.tasks[task].goal_candidates;
+  for (size_t k = 0; k < cands.size(); ++k) {
+    const int j = cands[k];
+    if (j >= w.numGoalCandidates())
+      throw InputError(
+          where(trace, rec),
+          "tasks[" + std::to_string(task) + "].goal_candidates[" + std::to_string(k) + "]",
+          std::to_string(j),
+          "the scenario has " + std::to_string(w.numGoalCandidates()) + " goal candidates");
+    tv.goal.push_back(w.goalCandidate(j).cell);
+    tv.goal_belief.push_back(rec.goal_belief.empty() ? w.goalCandidate(j).prior
+                                                     : rec.goal_belief[j]);
+  }
+}
+
 }  // namespace
 
 GridSceneState sceneStateFromTrace(const Scenario& scenario, const Trace& trace, size_t index) {
@@ -80,6 +99,11 @@ GridSceneState sceneStateFromTrace(const Scenario& scenario, const Trace& trace,
                      "the scenario '" + scenario.source_file + "' has " +
                          std::to_string(w.numUncertain()) + " uncertain cells");
   st.belief = rec.belief;
+  if (!rec.goal_belief.empty() && static_cast<int>(rec.goal_belief.size()) != w.numGoalCandidates())
+    throw InputError(where(trace, rec), "goal_belief",
+                     std::to_string(rec.goal_belief.size()) + " values",
+                     "the scenario '" + scenario.source_file + "' has " +
+                         std::to_string(w.numGoalCandidates()) + " goal candidates");
 
   for (size_t i = 0; i < rec.robots.size(); ++i) {
     const TraceRecordRobot& tr = rec.robots[i];
@@ -131,6 +155,8 @@ GridSceneState sceneStateFromTrace(const Scenario& scenario, const Trace& trace,
       checkCell(trace, rec, w, tt.goal[g],
                 "tasks[" + std::to_string(i) + "].goal[" + std::to_string(g) + "]");
     tv.goal = tt.goal;
+    tv.goal_belief.assign(tt.goal.size(), 1.0);
+    appendGoalCandidates(trace, rec, w, i, tv);
     st.tasks.push_back(tv);
   }
   return st;

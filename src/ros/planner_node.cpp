@@ -158,6 +158,7 @@ struct PlannerNode::Impl {
     for (const AgentSpec& a : scenario.agents) cfg.limits.agents.push_back(a.id);
     cfg.limits.grid_width = scenario.world.width();
     cfg.limits.grid_height = scenario.world.height();
+    cfg.limits.num_goal_candidates = scenario.world.numGoalCandidates();
     // Observations carry every environment component: uncertain cells, then goal candidates.
     cfg.limits.num_observations = 1 << scenario.world.numEnvComponents();
     cfg.loss.seed = static_cast<std::uint64_t>(robot_id) * 7919 + params.loop.seed;
@@ -213,6 +214,17 @@ struct PlannerNode::Impl {
     for (const auto& g : m->goal) k.goal.push_back(ros_conv::fromMsg(g));
     k.reward = m->reward;
     k.candidates = m->candidates;
+    k.goal_candidates.assign(m->goal_candidates.begin(), m->goal_candidates.end());
+    k.secondary = scenario.planner.secondary;  // "": the scenario's planner.secondary
+    if (m->secondary == "time") k.secondary = SecondaryObjective::kTime;
+    if (m->secondary == "moves") k.secondary = SecondaryObjective::kMoves;
+    if (!m->secondary.empty() && m->secondary != "time" && m->secondary != "moves") {
+      ROS_WARN_THROTTLE(5.0,
+                        "planner %d: task %d from /dtpp/tasks rejected: secondary '%s' is "
+                        "not moves or time",
+                        robot_id, m->id, m->secondary.c_str());
+      return;
+    }
     if (!rt->offerTask(k))
       ROS_WARN_THROTTLE(5.0, "planner %d: task %d from /dtpp/tasks rejected", robot_id, m->id);
   }

@@ -14,6 +14,9 @@ std::int64_t RuntimeTeamState::taskDigest() const {
     for (double r : a.task.reward) d.addDouble(r);
     d.addInt(static_cast<std::int64_t>(a.task.candidates.size()));
     for (AgentId c : a.task.candidates) d.addInt(c);
+    d.addInt(static_cast<std::int64_t>(a.task.goal_candidates.size()));
+    for (int j : a.task.goal_candidates) d.addInt(j);
+    d.addInt(static_cast<int>(a.task.secondary));
     d.addInt(static_cast<std::int64_t>(a.arrived.size()));
     for (AgentId c : a.arrived) d.addInt(c);
   }

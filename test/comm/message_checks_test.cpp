@@ -29,6 +29,7 @@ MessageLimits limits() {
   l.max_goal_cells = 2;
   l.max_reward_levels = 3;
   l.max_belief_size = 4;
+  l.num_goal_candidates = 3;
   return l;
 }
 
@@ -187,7 +188,39 @@ TEST(MessageChecks, TaskAnnounceAndNestedTask) {
            [](M& m) {
              m.tasks[0].candidates = {1, 1}, normalizeCounts(m);
            }},
-          {"candidates", [](M& m) { m.tasks[0].candidates = {0}, normalizeCounts(m); }}});
+          {"candidates", [](M& m) { m.tasks[0].candidates = {0}, normalizeCounts(m); }},
+          {"goal_candidates out of range",
+           [](M& m) { m.tasks[0].goal_candidates = {3}, normalizeCounts(m); }},
+          {"goal_candidates out of range",
+           [](M& m) { m.tasks[0].goal_candidates = {-1}, normalizeCounts(m); }},
+          {"goal_candidates repeated",
+           [](M& m) {
+             m.tasks[0].goal_candidates = {2, 0, 2}, normalizeCounts(m);
+           }},
+          {"num_goal_candidates",
+           [](M& m) {
+             m.tasks[0].goal_candidates = {0, 1, 2, 0}, normalizeCounts(m);
+           }},
+          {"secondary", [](M& m) { m.tasks[0].secondary = 2; }},
+          {"secondary", [](M& m) { m.tasks[0].secondary = -1; }}});
+}
+
+// Issue 17: a goal may be all uncertain candidates (no certain cell), measured in time.
+TEST(MessageChecks, TaskOfGoalCandidatesOnly) {
+  dtpp_lcm::task_announce_t a{};
+  a.step = 5;
+  a.tasks = {validTask(1)};
+  a.tasks[0].goal.clear();
+  a.tasks[0].goal_candidates = {2, 0};
+  a.tasks[0].secondary = dtpp_lcm::task_t::SECONDARY_TIME;
+  normalizeCounts(a);
+  const MessageLimits lim = limits();
+  EXPECT_EQ(checkMessage(a, lim), nullptr);
+  a.tasks[0].goal_candidates.clear();
+  normalizeCounts(a);
+  const char* why = checkMessage(a, lim);
+  ASSERT_NE(why, nullptr);
+  EXPECT_NE(std::string(why).find("no goal cell and no goal candidate"), std::string::npos) << why;
 }
 
 TEST(MessageChecks, HeartbeatJoinAck) {

@@ -21,11 +21,14 @@ struct MessageLimits {
   int grid_height = 1 << 16;
   /// Actions are 0 <= a < num_actions (the grid world has N, S, W, E, IDLE).
   int num_actions = 5;
-  /// Observations are 0 <= o < num_observations (ObsId bitmask over uncertain cells).
+  /// Observations are 0 <= o < num_observations (ObsId bitmask over uncertain cells, then goal
+  /// candidates).
   int num_observations = 1 << 30;
   /// Steps are 0 <= t <= max_step; max-sum iterations 0 <= n <= max_iterations.
   int max_step = 1 << 30;
   int max_iterations = 1 << 20;
+  /// A task's goal candidates are 0 <= j < num_goal_candidates (the scenario's count).
+  int num_goal_candidates = 30;
 
   /// Size bounds (the wire format caps every array at 32767 elements anyway).
   int max_team_size = 1024;      ///< members, acks, robots lists

@@ -10,7 +10,8 @@ class RuntimeTeamState : public SharedTeamState {
  public:
   using SharedTeamState::SharedTeamState;
 
-  /// Digest64 of the task set (ids, t0, tf, goals, rewards, candidates, arrivals).
+  /// Digest64 of the task set (ids, t0, tf, goals, goal candidates, secondary objectives, rewards,
+  /// candidates, arrivals).
   std::int64_t taskDigest() const;
   /// Digest64 of time, belief (bit patterns), cells, the alive set and the departed cells.
   std::int64_t stateDigest() const;

@@ -16,13 +16,16 @@ constexpr TaskId kMaxWireTaskId = 1 << 20;
 constexpr int kMaxTaskHorizon = 1000;
 
 dtpp_lcm::task_t toLcmTask(const TaskSpec& task);
-/// Goal, reward and candidates copied; candidates sorted.
+/// Goal, goal candidates, reward, candidates and secondary objective copied; candidates and goal
+/// candidates sorted.
 TaskSpec fromLcmTask(const dtpp_lcm::task_t& task);
 
 /// nullptr when `task` may join the task set of `scenario`, else the reason: id outside
 /// [0, kMaxWireTaskId], 0 <= t0 < tf violated, tf - t0 above kMaxTaskHorizon, empty or repeated
-/// goal, a goal cell outside the grid or on a known obstacle, an empty or non-finite reward, a
-/// candidate that is not an agent or repeated.
+/// goal (no goal cell and no goal candidate), a goal cell outside the grid or on a known obstacle,
+/// a goal candidate the scenario does not have, repeated or on one of the task's goal cells, an
+/// empty or non-finite reward, a candidate that is not an agent
+/// or repeated.
 const char* checkTask(const TaskSpec& task, const Scenario& scenario);
 
 }  // namespace dtpp

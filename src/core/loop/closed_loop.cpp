@@ -31,6 +31,10 @@ TraceStep ClosedLoop::record(const std::map<AgentId, ActionId>* actions,
     r.belief.push_back(blockedMarginal(state_.belief(), i));
     r.true_blocked.push_back(envBlocked(world_.trueEnv(), i));
   }
+  for (int j = 0; j < w.numGoalCandidates(); ++j) {
+    r.goal_belief.push_back(blockedMarginal(state_.belief(), w.goalBit(j)));
+    r.true_goal.push_back(envBlocked(world_.trueEnv(), w.goalBit(j)));
+  }
   r.rewards_collected = std::move(rewards);
   r.vertex_collisions = vertex;
   r.swap_collisions = swap;

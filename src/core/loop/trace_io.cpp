@@ -34,19 +34,27 @@ nlohmann::json traceStepToJson(const TraceStep& step) {
                      {"candidates", t.task.candidates},
                      {"expected_pure_reward", t.expected_pure_reward},
                      {"arrived", t.arrived}});
+    // Written only for tasks that have them, so traces without goal candidates stay as they were.
+    if (!t.task.goal_candidates.empty()) tasks.back()["goal_candidates"] = t.task.goal_candidates;
   }
   nlohmann::json rewards = nlohmann::json::array();
   for (const CollectedReward& c : step.rewards_collected)
     rewards.push_back({{"task", c.task}, {"arrivals", c.arrivals}, {"reward", c.reward}});
-  return {{"t", step.t},
-          {"robots", robots},
-          {"tasks", tasks},
-          {"belief", step.belief},
-          {"true_blocked", step.true_blocked},
-          {"rewards_collected", rewards},
-          {"collisions", {{"vertex", step.vertex_collisions}, {"swap", step.swap_collisions}}},
-          {"expected_pure_reward", step.expected_pure_reward},
-          {"belief_consistent", step.belief_consistent}};
+  nlohmann::json out = {
+      {"t", step.t},
+      {"robots", robots},
+      {"tasks", tasks},
+      {"belief", step.belief},
+      {"true_blocked", step.true_blocked},
+      {"rewards_collected", rewards},
+      {"collisions", {{"vertex", step.vertex_collisions}, {"swap", step.swap_collisions}}},
+      {"expected_pure_reward", step.expected_pure_reward},
+      {"belief_consistent", step.belief_consistent}};
+  if (!step.goal_belief.empty()) {
+    out["goal_belief"] = step.goal_belief;
+    out["true_goal"] = step.true_goal;
+  }
+  return out;
 }
 
 nlohmann::json summaryToJson(const EpisodeSummary& s) {

@@ -100,7 +100,16 @@ void parseTasks(const json& j, const LineReader& r, TraceRecord& rec) {
       const json& goal = r.asArray(r.require(o, "goal", p), p + ".goal");
       for (size_t g = 0; g < goal.size(); ++g)
         t.goal.push_back(r.asCell(goal[g], LineReader::at(p + ".goal", g)));
-      if (t.goal.empty()) r.fail(p + ".goal", goal, "needs at least one cell");
+      if (const json* v = r.optional(o, "goal_candidates")) {
+        r.asArray(*v, p + ".goal_candidates");
+        for (size_t k = 0; k < v->size(); ++k) {
+          const int c = r.asInt((*v)[k], LineReader::at(p + ".goal_candidates", k));
+          if (c < 0) r.fail(LineReader::at(p + ".goal_candidates", k), (*v)[k], "must be >= 0");
+          t.goal_candidates.push_back(c);
+        }
+      }
+      if (t.goal.empty() && t.goal_candidates.empty())
+        r.fail(p + ".goal", goal, "needs at least one cell (or goal_candidates)");
       if (const json* v = r.optional(o, "t0")) t.t0 = r.asInt(*v, p + ".t0");
       if (const json* v = r.optional(o, "tf")) t.tf = r.asInt(*v, p + ".tf");
       if (const json* v = r.optional(o, "time_left")) {
@@ -127,6 +136,20 @@ void parseTasks(const json& j, const LineReader& r, TraceRecord& rec) {
   }
 }
 
+// An optional array of probabilities (goal_belief); absent in older traces.
+void parseProbabilities(const json& j, const LineReader& r, const char* key,
+                        std::vector<double>& out) {
+  const json* v = r.optional(j, key);
+  if (!v) return;
+  r.asArray(*v, key);
+  for (size_t i = 0; i < v->size(); ++i) {
+    const double b = r.asDouble((*v)[i], LineReader::at(key, i));
+    if (!(b >= -1e-9 && b <= 1.0 + 1e-9))
+      r.fail(LineReader::at(key, i), (*v)[i], "must be a probability in [0, 1]");
+    out.push_back(std::clamp(b, 0.0, 1.0));
+  }
+}
+
 TraceRecord parseRecord(const json& j, const LineReader& r, int line) {
   TraceRecord rec;
   rec.line = line;
@@ -144,6 +167,15 @@ TraceRecord parseRecord(const json& j, const LineReader& r, int line) {
     if (!(b >= -1e-9 && b <= 1.0 + 1e-9))
       r.fail(LineReader::at("belief", i), belief[i], "must be a probability in [0, 1]");
     rec.belief.push_back(std::clamp(b, 0.0, 1.0));
+  }
+  parseProbabilities(j, r, "goal_belief", rec.goal_belief);
+  if (const json* v = r.optional(j, "true_goal")) {
+    r.asArray(*v, "true_goal");
+    for (size_t i = 0; i < v->size(); ++i) {
+      if (!(*v)[i].is_boolean())
+        r.fail(LineReader::at("true_goal", i), (*v)[i], "must be true or false");
+      rec.true_goal.push_back((*v)[i].get<bool>());
+    }
   }
   if (const json* v = r.optional(j, "true_blocked")) {
     r.asArray(*v, "true_blocked");

@@ -35,6 +35,8 @@ struct TraceStep {
   std::vector<TraceTask> tasks;
   std::vector<double> belief;  ///< P(uncertain cell i blocked)
   std::vector<bool> true_blocked;
+  std::vector<double> goal_belief;  ///< P(goal candidate j is a real goal) (issue 17)
+  std::vector<bool> true_goal;      ///< whether goal candidate j is a real goal
   std::vector<CollectedReward> rewards_collected;
   int vertex_collisions = 0;
   int swap_collisions = 0;
@@ -57,6 +59,8 @@ struct TraceRecordRobot {
 struct TraceRecordTask {
   TaskId id = 0;
   std::vector<Cell> goal;
+  /// Indices into the scenario's goal candidates (absent in traces without them).
+  std::vector<int> goal_candidates;
   Time t0 = 0;
   Time tf = 0;
   int time_left = 0;
@@ -75,6 +79,9 @@ struct TraceRecord {
   std::vector<TraceRecordTask> tasks;
   std::vector<double> belief;
   std::vector<bool> true_blocked;
+  /// P(goal candidate j is a real goal); empty in traces without goal candidates (and old ones).
+  std::vector<double> goal_belief;
+  std::vector<bool> true_goal;
   std::vector<TraceRewardCollected> rewards_collected;
   int vertex_collisions = 0;
   int swap_collisions = 0;
