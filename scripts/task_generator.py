@@ -91,10 +91,20 @@ class Scenario:
                      if self.kind[(x, y)] == "."]
         self.agents = sorted(int(a["id"]) for a in doc["agents"])
         self.tasks = []
+        num_goal_candidates = 0  # {cell, prior, truth} goal entries, numbered in file order
         for t in doc.get("tasks") or []:
+            goal, goal_candidates = [], []
+            for c in t["goal"]:
+                if isinstance(c, dict):
+                    goal_candidates.append(num_goal_candidates)
+                    num_goal_candidates += 1
+                else:
+                    goal.append(_cell(c, "task goal"))
             self.tasks.append({
                 "id": int(t["id"]),
-                "goal": [_cell(c, "task goal") for c in t["goal"]],
+                "goal": goal,
+                "goal_candidates": goal_candidates,
+                "secondary": str(t.get("secondary", "")),
                 "t0": int(t.get("t0", 0)),
                 "tf": int(t["tf"]),
                 "reward": [float(r) for r in t["reward"]],
@@ -251,6 +261,8 @@ def main():
             m.goal = [GridCell(x=c[0], y=c[1]) for c in k["goal"]]
             m.reward = k["reward"]
             m.candidates = k["candidates"]
+            m.goal_candidates = k.get("goal_candidates", [])
+            m.secondary = k.get("secondary", "")  # "": the planners' scenario default
             pub.publish(m)
         try:
             period.sleep()
