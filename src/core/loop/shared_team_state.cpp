@@ -1,6 +1,7 @@
 #include "dtpp/core/loop/shared_team_state.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <stdexcept>
 
 #include "dtpp/core/loop/team_state.hpp"
@@ -24,6 +25,16 @@ std::shared_ptr<const Scenario> withoutGenerator(const Scenario& s) {
   Scenario out = s;
   out.task_generator.reset();
   return std::make_shared<const Scenario>(std::move(out));
+}
+
+// A cell where an arrival at `task` pays (TaskBook::recordArrivals): a certain goal cell, else a
+// goal candidate that truly is a goal; none for a task whose candidates are all empty.
+std::optional<Cell> payingGoalCell(const TaskSpec& task, const GridWorld& world) {
+  if (!task.goal.empty()) return task.goal.front();
+  for (int j : task.goal_candidates)
+    if (j >= 0 && j < world.numGoalCandidates() && world.goalCandidate(j).truth)
+      return world.goalCandidate(j).cell;
+  return std::nullopt;
 }
 
 }  // namespace
@@ -232,14 +243,16 @@ void SharedTeamState::restore(Time t, const std::map<AgentId, Cell>& cells,
   for (const TaskWithArrivals& k : tasks) {
     for (const Cell& c : k.task.goal)
       if (world.stateOf(c) < 0) throw std::invalid_argument("state transfer: goal not a state");
-    if (k.task.goal.empty() || k.task.tf <= k.task.t0 || k.task.t0 < 0)
+    if ((k.task.goal.empty() && k.task.goal_candidates.empty()) || k.task.tf <= k.task.t0 ||
+        k.task.t0 < 0)
       throw std::invalid_argument("state transfer: malformed task");
+    const std::optional<Cell> goal_cell = payingGoalCell(k.task, world);
     // TaskBook::add records the candidates it finds in the goal: place the arrived ones there.
     std::map<AgentId, Cell> at_goal;
     for (AgentId a : k.arrived) {
-      if (!cells.count(a) || !k.task.isCandidate(a) || t < k.task.t0)
+      if (!cells.count(a) || !k.task.isCandidate(a) || t < k.task.t0 || !goal_cell)
         throw std::invalid_argument("state transfer: impossible arrival");
-      at_goal[a] = k.task.goal.front();
+      at_goal[a] = *goal_cell;
     }
     try {
       book->add(k.task, t, at_goal);
