@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "dtpp/core/scenario_models.hpp"
 #include "dtpp/core/loop/closed_loop.hpp"
 #include "dtpp/core/loop/trace_io.hpp"
+#include "dtpp/core/scenario_models.hpp"
 #include "dtpp/core/task_synthesis.hpp"
 
 namespace dtpp {
