@@ -1,11 +1,12 @@
 // State transfer of tasks whose goal is uncertain (issue 17): a rejoining robot gets every task's
-// goal candidates and secondary objective, so its task set (digest) and its later decisions'
+// goal candidates and secondary objective (through the wire struct), so its task set (digest) and its later decisions'
 // inputs equal the sender's.
 
 #include <gtest/gtest.h>
 
 #include "dtpp/core/task_synthesis.hpp"
 #include "dtpp/runtime/state_transfer.hpp"
+#include "dtpp/runtime/team_wire.hpp"
 
 namespace dtpp {
 namespace {
@@ -31,8 +32,10 @@ TEST(StateTransferGoals, CarriesGoalCandidatesAndSecondary) {
   RuntimeTeamState joiner(scenario, execution, library, 5, true);
   StateTransferAssembler assembler;
   Assignment got;
-  for (auto& p : parts) {
-    p.header.sender = 1;
+  for (const StateTransferPart& sent : parts) {
+    // Through the LCM struct and back: the task conversion must carry candidates and objective.
+    StateTransferPart p = fromWire(toWire(sent));
+    p.sender = 1;
     EXPECT_TRUE(assembler.add(p));
   }
   ASSERT_TRUE(assembler.tryRestore(joiner, got));
