@@ -270,8 +270,9 @@ struct PlannerNode::Impl {
       marker_yaw = std::atan2(target.y - r.cell.y, target.x - r.cell.x);
     }
     self.yaw = marker_yaw;
-    const GridSceneState scene =
-        liveSceneState(scenario, belief, {self}, taskViews(rt->state().book().tasks(), r.t), r.t);
+    const GridSceneState scene = liveSceneState(
+        scenario, belief, {self},
+        taskViews(rt->state().book().tasks(), r.t, scenario.world, rt->state().belief()), r.t);
     std::set<SceneLayer> layers{SceneLayer::kRobots, SceneLayer::kTasks};
     if (params.world_markers) layers.insert(SceneLayer::kWorld);
     std::vector<SceneMarker> shown = sceneLayerMarkers(scene, layers);

@@ -198,6 +198,22 @@ std::vector<TaskView> taskViews(const std::map<TaskId, ActiveTask>& tasks, Time 
   return views;
 }
 
+std::vector<TaskView> taskViews(const std::map<TaskId, ActiveTask>& tasks, Time t,
+                                const GridWorld& world, const Belief& belief) {
+  std::vector<TaskView> views = taskViews(tasks, t);
+  for (TaskView& v : views) {
+    const std::vector<int>& candidates = tasks.at(v.id).task.goal_candidates;
+    if (candidates.empty()) continue;
+    v.goal_belief.assign(v.goal.size(), 1.0);
+    for (int j : candidates) {
+      if (j < 0 || j >= world.numGoalCandidates()) continue;  // checked on admission already
+      v.goal.push_back(world.goalCandidate(j).cell);
+      v.goal_belief.push_back(blockedMarginal(belief, world.numUncertain() + j));
+    }
+  }
+  return views;
+}
+
 visualization_msgs::Marker toMarkerMsg(const SceneMarker& m, const ros::Time& stamp) {
   visualization_msgs::Marker msg;
   msg.header.frame_id = ros_names::kMapFrame;

@@ -165,6 +165,33 @@ TEST(SceneMarkers, BeliefMarginalsAndTaskViews) {
   EXPECT_EQ(v[0].goal, (std::vector<Cell>{Cell{1, 2}}));
 }
 
+TEST(SceneMarkers, TaskViewsShowGoalCandidatesAtTheirBelief) {
+  // Two uncertain cells, then two goal candidates: e's bits 2 and 3 (issue 17).
+  const Scenario sc =
+      loadScenario(std::string(DTPP_SOURCE_DIR) + "/test/data/runtime/uncertain_goals_team.yaml");
+  const GridWorld& w = sc.world;
+  ASSERT_EQ(w.numUncertain(), 2);
+  ASSERT_EQ(w.numGoalCandidates(), 2);
+  Belief b = Belief::Zero(16);
+  b(0b0100) = 0.25;  // candidate 0 real
+  b(0b1000) = 0.75;  // candidate 1 real
+  std::map<TaskId, ActiveTask> book;
+  for (const TaskSpec& k : sc.tasks) book[k.id].task = k;
+  const std::vector<TaskView> v = taskViews(book, 0, w, b);
+  const TaskView* shelf = nullptr;
+  for (const TaskView& t : v)
+    if (!sc.task(t.id)->goal_candidates.empty()) shelf = &t;
+  ASSERT_NE(shelf, nullptr);
+  const TaskSpec& spec = *sc.task(shelf->id);
+  ASSERT_EQ(shelf->goal.size(), spec.goal.size() + spec.goal_candidates.size());
+  ASSERT_EQ(shelf->goal_belief.size(), shelf->goal.size());
+  for (size_t k = 0; k < spec.goal_candidates.size(); ++k) {
+    const int j = spec.goal_candidates[k];
+    EXPECT_EQ(shelf->goal[spec.goal.size() + k], w.goalCandidate(j).cell);
+    EXPECT_NEAR(shelf->goal_belief[spec.goal.size() + k], j == 0 ? 0.25 : 0.75, 1e-12);
+  }
+}
+
 TEST(MarkerLayer, ResendsEverythingAndDeletesWhatIsGone) {
   MarkerLayer layer;
   SceneMarker a, b;

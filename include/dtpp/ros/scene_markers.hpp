@@ -87,6 +87,10 @@ GridSceneState liveSceneState(const Scenario& scenario, const std::vector<double
 std::vector<double> beliefMarginals(const Belief& belief, int num_uncertain);
 /// The tasks alive at t in a task book, with time_left = tf - t.
 std::vector<TaskView> taskViews(const std::map<TaskId, ActiveTask>& tasks, Time t);
+/// The same with each task's goal candidates (issue 17) after its certain goal cells, each with
+/// P(real goal) under the team belief over E (bit numUncertain() + j is candidate j).
+std::vector<TaskView> taskViews(const std::map<TaskId, ActiveTask>& tasks, Time t,
+                                const GridWorld& world, const Belief& belief);
 
 /// One SceneMarker as a Marker: header (frame "map", `stamp`), ns, id, type, action ADD, pose,
 /// scale, colour, points, colours, text; lifetime 0 (forever), frame_locked false.
