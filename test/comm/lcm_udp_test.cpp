@@ -19,20 +19,12 @@
 #include "dtpp/comm/lcm_transport.hpp"
 #include "dtpp/comm/multicast_route.hpp"
 #include "dtpp/comm/transport_error.hpp"
+#include "wire_fixtures.hpp"
 
 namespace dtpp {
 namespace {
 
-// A valid ack_t (transfer acknowledgement) for `addressee` about `step`.
-dtpp_lcm::ack_t transferAck(AgentId addressee, int step) {
-  dtpp_lcm::ack_t a{};
-  a.kind = dtpp_lcm::ack_t::KIND_TRANSFER_ACK;
-  a.step = step;
-  a.addressee = addressee;
-  a.admitted = a.task = a.resend_round = dtpp_lcm::ack_t::NONE;
-  a.resend_channel = dtpp_lcm::ack_t::NONE;
-  return a;
-}
+using test::transferAck;
 
 using std::chrono::milliseconds;
 

@@ -14,6 +14,7 @@
 #include "dtpp/comm/fuzz.hpp"
 #include "dtpp/comm/memory_transport.hpp"
 #include "dtpp/core/error.hpp"
+#include "wire_fixtures.hpp"
 
 namespace dtpp {
 namespace {
@@ -32,16 +33,7 @@ TransportConfig config(AgentId self) {
   return c;
 }
 
-// A valid ack_t (transfer acknowledgement) for `addressee` about `step`.
-dtpp_lcm::ack_t transferAck(AgentId addressee, int step) {
-  dtpp_lcm::ack_t a{};
-  a.kind = dtpp_lcm::ack_t::KIND_TRANSFER_ACK;
-  a.step = step;
-  a.addressee = addressee;
-  a.admitted = a.task = a.resend_round = dtpp_lcm::ack_t::NONE;
-  a.resend_channel = dtpp_lcm::ack_t::NONE;
-  return a;
-}
+using test::transferAck;
 
 dtpp_lcm::heartbeat_t heartbeat(int step) {
   dtpp_lcm::heartbeat_t h{};

@@ -4,9 +4,15 @@
 #include <string>
 #include <vector>
 
+#include "dtpp/core/belief.hpp"
 #include "dtpp/core/grid_world.hpp"
 
 namespace dtpp::test {
+
+/// A belief's entries, for element-wise comparisons in EXPECT_EQ messages.
+inline std::vector<double> asVector(const Belief& b) {
+  return {b.data(), b.data() + b.size()};
+}
 
 /// Grid world from rows (top row first, '.', '#', 'u' free, 'U' blocked) with a uniform prior.
 inline GridWorld gridFromRows(const std::vector<std::string>& rows, double prior = 0.5) {

@@ -9,9 +9,7 @@
 namespace dtpp {
 namespace {
 
-std::vector<double> asVector(const Belief& b) {
-  return {b.data(), b.data() + b.size()};
-}
+using test::asVector;
 
 struct Instance {
   GridWorld world;

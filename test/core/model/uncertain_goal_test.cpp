@@ -15,9 +15,7 @@
 namespace dtpp {
 namespace {
 
-std::vector<double> asVector(const Belief& b) {
-  return {b.data(), b.data() + b.size()};
-}
+using test::asVector;
 
 // A grid world with uncertain cells (rows) and goal candidates, its model and one task over them.
 struct GoalInstance {
