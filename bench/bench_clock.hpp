@@ -1,6 +1,6 @@
 #pragma once
 // Clocks and statistics shared by the benchmarks: thread and process CPU time, wall time, the
-// median, and the repository's directory (for the shipped scenarios).
+// median and quantiles, and the repository's directory (for the shipped scenarios).
 #include <time.h>
 
 #include <algorithm>
@@ -39,6 +39,14 @@ inline double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const size_t n = v.size();
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/// The q-quantile by nearest rank (index round(q (n - 1)) of the sorted values); 0 for none.
+inline double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const size_t i = static_cast<size_t>(q * static_cast<double>(v.size() - 1) + 0.5);
+  return v[std::min(i, v.size() - 1)];
 }
 
 }  // namespace dtpp::bench

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_clock.hpp"
 #include "dtpp/comm/lcm_transport.hpp"
 #include "dtpp/comm/memory_transport.hpp"
 #include "dtpp/comm/multicast_route.hpp"
@@ -86,10 +87,8 @@ struct Percentiles {
   double median_us, p99_us, max_us;
 };
 
-Percentiles percentiles(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const auto at = [&](double q) { return v[static_cast<std::size_t>(q * (v.size() - 1) + 0.5)]; };
-  return {at(0.5), at(0.99), v.back()};
+Percentiles percentiles(const std::vector<double>& v) {
+  return {bench::quantile(v, 0.5), bench::quantile(v, 0.99), bench::quantile(v, 1.0)};
 }
 
 void printSizes() {

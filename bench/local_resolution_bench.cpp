@@ -16,11 +16,17 @@
 #include <string>
 #include <vector>
 
+#include "bench_clock.hpp"
 #include "dtpp/core/grid_world.hpp"
 #include "dtpp/core/local/local_resolver.hpp"
 #include "dtpp/core/synthesis.hpp"
 
 using namespace dtpp;
+using bench::quantile;
+
+static double threadCpuMs() {
+  return 1e3 * bench::threadCpuSeconds();
+}
 using Clock = std::chrono::steady_clock;
 
 namespace {
@@ -43,22 +49,11 @@ GridWorld makeWorld(bool uncertain) {
                    std::vector<double>(kinds.size(), 0.5));
 }
 
-double threadCpuMs() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-}
-
 struct Cellstats {
   std::vector<double> ms, cpu_ms;
   int optimal = 0, open_optimal = 0;
   double steps = 0.0;
 };
-
-double quantile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<size_t>(q * v.size()))];
-}
 
 }  // namespace
 

@@ -13,22 +13,17 @@
 
 #include "../test/core/model/exact_belief_tree.hpp"
 #include "../test/core/model/model_fixtures.hpp"
+#include "bench_clock.hpp"
 #include "dtpp/core/synthesis.hpp"
 
 using namespace dtpp;
+using bench::median;
+
+static double threadCpuMs() {
+  return 1e3 * bench::threadCpuSeconds();
+}
 
 namespace {
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-double threadCpuMs() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-}
 
 // Thread CPU time of f in ms: stable on a shared machine, unlike wall time.
 template <typename F>

@@ -14,25 +14,18 @@
 #include <string>
 #include <vector>
 
+#include "bench_clock.hpp"
 #include "dtpp/core/scenario.hpp"
 #include "dtpp/render/offscreen_renderer.hpp"
 #include "dtpp/render/trace_scene.hpp"
 
 namespace {
 
+using dtpp::bench::quantile;
+
 double seconds(std::chrono::steady_clock::duration d) {
   return std::chrono::duration<double>(d).count();
 }
-
-double quantile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  const size_t i = static_cast<size_t>(q * (v.size() - 1) + 0.5);
-  return v[std::min(i, v.size() - 1)];
-}
-
-}  // namespace
-
-namespace {
 
 void benchWorld(const std::string& scenario_path, const std::string& trace_path, int frames) {
   const dtpp::Scenario sc = dtpp::loadScenario(scenario_path);

@@ -13,26 +13,16 @@
 #include <string>
 #include <vector>
 
+#include "bench_clock.hpp"
 #include "dtpp/sim/physics_world.hpp"
 #include "dtpp/sim/segway_mpc.hpp"
 
 using namespace dtpp;
 using M = SegwayModel;
+using bench::quantile;
+using bench::threadCpuSeconds;
 
 namespace {
-
-double threadCpuSeconds() {
-  timespec t;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return t.tv_sec + 1e-9 * t.tv_nsec;
-}
-
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const size_t i = std::min(v.size() - 1, static_cast<size_t>(q * (v.size() - 1) + 0.5));
-  return v[i];
-}
 
 // Snake route through a 4 x 4 block (adjacent moves only: straight runs and turns), walked
 // back and forth.

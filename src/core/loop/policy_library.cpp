@@ -10,12 +10,6 @@ namespace dtpp {
 
 namespace {
 
-std::vector<Cell> sortedKey(const std::vector<Cell>& goal) {
-  std::vector<Cell> key = goal;
-  std::sort(key.begin(), key.end());
-  return key;
-}
-
 double secondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -51,41 +45,61 @@ PolicyLibrary::~PolicyLibrary() {
   if (worker_.joinable()) worker_.join();
 }
 
-TaskPolicyPtr PolicyLibrary::synthesize(const std::vector<Cell>& key, int horizon) const {
-  std::vector<StateId> states;
-  for (const Cell& c : key) states.push_back(world_.stateOf(c));
-  return synthesizePolicy(model_, states, horizon, prior_, {}, options_);
+PolicyLibrary::Key PolicyLibrary::keyOf(const TaskSpec& task) {
+  std::vector<Cell> cells = task.goal;
+  std::sort(cells.begin(), cells.end());
+  std::vector<int> candidates = task.goal_candidates;
+  std::sort(candidates.begin(), candidates.end());
+  return {cells, candidates, static_cast<int>(task.secondary)};
 }
 
-void PolicyLibrary::store(const std::vector<Cell>& key, const TaskPolicyPtr& p) {
+TaskPolicyPtr PolicyLibrary::synthesize(const Key& key, int horizon) const {
+  TaskSpec task;
+  std::tie(task.goal, task.goal_candidates, std::ignore) = key;
+  task.secondary = static_cast<SecondaryObjective>(std::get<2>(key));
+  task.tf = horizon;
+  return synthesizeTaskPolicy(model_, world_, task, prior_, {}, options_);
+}
+
+TaskPolicyPtr PolicyLibrary::storedFor(const Key& key, int horizon) const {
+  auto it = cache_.find(key);
+  return it != cache_.end() && it->second->horizon() >= horizon ? it->second : nullptr;
+}
+
+void PolicyLibrary::store(const Key& key, const TaskPolicyPtr& p) {
   TaskPolicyPtr& slot = cache_[key];
   if (!slot || slot->horizon() < p->horizon()) slot = p;
-  peak_stored_ = std::max(peak_stored_, static_cast<int>(cache_.size() + task_cache_.size()));
+  peak_stored_ = std::max(peak_stored_, static_cast<int>(cache_.size()));
 }
 
-TaskPolicyPtr PolicyLibrary::policy(const std::vector<Cell>& goal, int horizon) {
-  const std::vector<Cell> key = sortedKey(goal);
+// Takes the worker's result for `key` (waiting for it without the lock): its pending entry holds
+// the result, and so keeps it from eviction, until the task claims it.
+TaskPolicyPtr PolicyLibrary::claimPending(const Key& key, std::unique_lock<std::mutex>& lock) {
+  std::shared_future<TaskPolicyPtr> result = pending_.at(key).result;
+  pending_.erase(key);
+  lock.unlock();
+  TaskPolicyPtr p = result.get();  // the step waits when the worker is late
+  lock.lock();
+  if (storedFor(key, 0) != p) {
+    ++new_policies_;
+    ++from_worker_;
+  }
+  store(key, p);
+  return p;
+}
+
+TaskPolicyPtr PolicyLibrary::policy(const TaskSpec& task) {
+  const Key key = keyOf(task);
+  const int horizon = task.horizon();
   std::unique_lock<std::mutex> lock(mutex_);
   const auto t0 = std::chrono::steady_clock::now();
-  // A prefetched goal is claimed first: its pending entry holds the worker's result (and so
-  // keeps it from eviction) until then.
   auto pend = pending_.find(key);
   if (pend != pending_.end() && pend->second.horizon >= horizon) {
-    std::shared_future<TaskPolicyPtr> result = pend->second.result;
-    pending_.erase(pend);
-    lock.unlock();
-    TaskPolicyPtr p = result.get();  // the step waits when the worker is late
-    lock.lock();
+    TaskPolicyPtr p = claimPending(key, lock);
     synthesis_seconds_ += secondsSince(t0);
-    if (cache_.count(key) == 0 || cache_[key] != p) {
-      ++new_policies_;
-      ++from_worker_;
-    }
-    store(key, p);
     return p;
   }
-  auto it = cache_.find(key);
-  if (it != cache_.end() && it->second->horizon() >= horizon) return it->second;
+  if (TaskPolicyPtr p = storedFor(key, horizon)) return p;
   ++new_policies_;
   lock.unlock();
   TaskPolicyPtr p = synthesize(key, horizon);
@@ -96,27 +110,12 @@ TaskPolicyPtr PolicyLibrary::policy(const std::vector<Cell>& goal, int horizon) 
   return p;
 }
 
-TaskPolicyPtr PolicyLibrary::policy(const TaskSpec& task) {
-  if (task.goal_candidates.empty() && task.secondary == options_.secondary)
-    return policy(task.goal, task.horizon());
-  std::vector<Cell> cells = task.goal;
-  std::sort(cells.begin(), cells.end());
-  std::vector<int> candidates = task.goal_candidates;
-  std::sort(candidates.begin(), candidates.end());
-  const auto key = std::make_tuple(cells, candidates, static_cast<int>(task.secondary));
-  std::unique_lock<std::mutex> lock(mutex_);
-  auto it = task_cache_.find(key);
-  if (it != task_cache_.end() && it->second->horizon() >= task.horizon()) return it->second;
-  ++new_policies_;
-  lock.unlock();
-  const auto t0 = std::chrono::steady_clock::now();
-  TaskPolicyPtr p = synthesizeTaskPolicy(model_, world_, task, prior_, {}, options_);
-  lock.lock();
-  synthesis_seconds_ += secondsSince(t0);
-  ++synthesized_;
-  task_cache_[key] = p;
-  peak_stored_ = std::max(peak_stored_, static_cast<int>(cache_.size() + task_cache_.size()));
-  return p;
+TaskPolicyPtr PolicyLibrary::policy(const std::vector<Cell>& goal, int horizon) {
+  TaskSpec task;
+  task.goal = goal;
+  task.tf = horizon;
+  task.secondary = options_.secondary;
+  return policy(task);
 }
 
 void PolicyLibrary::startWorker(int lookahead_steps) {
@@ -127,29 +126,24 @@ void PolicyLibrary::startWorker(int lookahead_steps) {
   worker_ = std::thread([this] { workerLoop(); });
 }
 
-void PolicyLibrary::prefetch(const std::vector<Cell>& goal, int horizon) {
-  std::vector<Cell> key = sortedKey(goal);
+void PolicyLibrary::prefetch(const TaskSpec& task) {
+  const Key key = keyOf(task);
+  const int horizon = task.horizon();
   std::lock_guard<std::mutex> lock(mutex_);
   if (!worker_.joinable()) return;
   auto pend = pending_.find(key);
   if (pend != pending_.end() && pend->second.horizon >= horizon) return;
-  auto it = cache_.find(key);
-  if (it != cache_.end() && it->second->horizon() >= horizon) {
+  if (TaskPolicyPtr stored = storedFor(key, horizon)) {
     // Stored: reserved (a ready result), so that eviction keeps it until the task claims it.
     std::promise<TaskPolicyPtr> ready;
-    ready.set_value(it->second);
-    pending_[key] = {it->second->horizon(), ready.get_future().share()};
+    ready.set_value(stored);
+    pending_[key] = {stored->horizon(), ready.get_future().share()};
     return;
   }
   Job job{key, horizon, {}};
   pending_[key] = {horizon, job.result.get_future().share()};
   jobs_.push_back(std::move(job));
   wake_.notify_one();
-}
-
-void PolicyLibrary::prefetch(const TaskSpec& task) {
-  if (task.goal_candidates.empty() && task.secondary == options_.secondary)
-    prefetch(task.goal, task.horizon());
 }
 
 void PolicyLibrary::workerLoop() {
@@ -173,7 +167,7 @@ void PolicyLibrary::workerLoop() {
 int PolicyLibrary::evictUnused() {
   std::lock_guard<std::mutex> lock(mutex_);
   if (keep_all_) return 0;
-  const int n = eraseUnheld(cache_) + eraseUnheld(task_cache_);
+  const int n = eraseUnheld(cache_);
   evicted_ += n;
   return n;
 }
@@ -204,7 +198,7 @@ int PolicyLibrary::evicted() const {
 }
 int PolicyLibrary::stored() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return static_cast<int>(cache_.size() + task_cache_.size());
+  return static_cast<int>(cache_.size());
 }
 int PolicyLibrary::peakStored() const {
   std::lock_guard<std::mutex> lock(mutex_);

@@ -13,9 +13,7 @@ using test::LoopSetup;
 using test::scenarioPath;
 
 std::string dump(const test::Episode& e) {
-  std::string out;
-  for (const nlohmann::json& j : test::traceJson(e)) out += j.dump() + "\n";
-  return out + summaryToJson(e.summary).dump();
+  return test::traceText(e, true);
 }
 
 TEST(Determinism, SameSeedSameTrace) {

@@ -94,6 +94,13 @@ inline std::vector<nlohmann::json> traceJson(const Episode& e) {
   return out;
 }
 
+/// The trace as text, one record per line (to compare two runs); with the summary if asked.
+inline std::string traceText(const Episode& e, bool with_summary = false) {
+  std::string out;
+  for (const nlohmann::json& j : traceJson(e)) out += j.dump() + "\n";
+  return with_summary ? out + summaryToJson(e.summary).dump() : out;
+}
+
 /// The robot record with `id` in a JSON trace step.
 inline const nlohmann::json& robotJson(const nlohmann::json& step, AgentId id) {
   for (const nlohmann::json& r : step.at("robots"))

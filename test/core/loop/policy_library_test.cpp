@@ -15,9 +15,7 @@ using test::LoopSetup;
 using test::scenarioPath;
 
 std::string dump(const test::Episode& e) {
-  std::string out;
-  for (const nlohmann::json& j : test::traceJson(e)) out += j.dump() + "\n";
-  return out;
+  return test::traceText(e);
 }
 
 TEST(PolicyLibrary, HeldPolicyStaysEvictedOneComesBackIdentical) {
@@ -107,6 +105,48 @@ TEST(PolicyLibrary, WorkerPrefetchesTheComingTasksWithoutChangingDecisions) {
     EXPECT_GT(worker_setup.library.newPolicies(), 10);
     EXPECT_EQ(worker_setup.library.fromWorker(), worker_setup.library.newPolicies() - at_start);
   }
+}
+
+TEST(PolicyLibrary, OneCacheForEveryKindOfGoal) {
+  // A task with certain goals shares the policy of its cells; a task with goal candidates or
+  // another objective has its own, is prefetched like any other and is evicted like any other.
+  LoopSetup s(loadScenario(scenarioPath("uncertain_goals.yaml")));
+  ASSERT_FALSE(s.scenario.tasks.empty());
+  const TaskSpec uncertain = s.scenario.tasks.front();
+  ASSERT_FALSE(uncertain.goal_candidates.empty()) << "the scenario's task has goal candidates";
+  TaskSpec plain = uncertain;
+  plain.goal_candidates.clear();
+  plain.goal = {s.scenario.world.goalCandidate(uncertain.goal_candidates.front()).cell};
+  const SecondaryObjective own = synthesisOptions(s.scenario.planner).secondary;
+  plain.secondary = own;
+  TaskPolicyPtr by_cells = s.library.policy(plain.goal, plain.horizon());
+  EXPECT_EQ(s.library.policy(plain).get(), by_cells.get()) << "same goal description, one policy";
+  TaskPolicyPtr with_candidates = s.library.policy(uncertain);
+  EXPECT_NE(with_candidates.get(), by_cells.get());
+  EXPECT_EQ(s.library.policy(uncertain).get(), with_candidates.get()) << "served from the cache";
+  EXPECT_EQ(s.library.synthesized(), 2);
+  EXPECT_EQ(s.library.stored(), 2);
+  by_cells.reset();
+  with_candidates.reset();
+  EXPECT_EQ(s.library.evictUnused(), 2) << "both kinds are evicted";
+
+  LoopSetup w(loadScenario(scenarioPath("uncertain_goals.yaml")));
+  w.library.startWorker(1);
+  w.library.prefetch(uncertain);
+  const TaskPolicyPtr prefetched = w.library.policy(uncertain);
+  EXPECT_EQ(w.library.fromWorker(), 1) << "a task with goal candidates is prefetched";
+  EXPECT_EQ(w.library.synthesized(), 1);
+  // The worker's policy is the one synthesis in the step gives.
+  LoopSetup inline_setup(loadScenario(scenarioPath("uncertain_goals.yaml")));
+  const TaskPolicyPtr direct = inline_setup.library.policy(uncertain);
+  const Belief prior = priorBelief(w.scenario.world);
+  for (int h = 0; h <= uncertain.horizon(); ++h)
+    for (StateId st = 0; st < w.scenario.world.numStates(); ++st) {
+      const PolicyValue a = prefetched->evaluate(h, st, prior), b = direct->evaluate(h, st, prior);
+      ASSERT_EQ(a.reach_probability, b.reach_probability) << "h " << h << " s " << st;
+      ASSERT_EQ(a.value_cost, b.value_cost);
+      ASSERT_EQ(a.action, b.action);
+    }
 }
 
 }  // namespace

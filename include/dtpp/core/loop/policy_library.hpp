@@ -17,6 +17,7 @@
 // generator are known ahead, see SharedTeamState) and a worker thread synthesizes them while the
 // team steps. A task still enters at its t0; policy() then takes the worker's result, waiting for
 // it if the worker is late. Decisions never depend on L or on timing, only the step time does.
+// One cache for every kind of task: the key is the goal description (cells, candidates, objective).
 
 #include <condition_variable>
 #include <deque>
@@ -40,23 +41,20 @@ class PolicyLibrary {
   PolicyLibrary(const PolicyLibrary&) = delete;
   PolicyLibrary& operator=(const PolicyLibrary&) = delete;
 
-  /// Policy for `goal` covering at least `horizon` steps to go. A request with a longer horizon
-  /// than the stored policy synthesizes a new one (levels up to the old horizon are identical).
-  /// A prefetched goal is taken from the worker (waiting for it if needed).
-  TaskPolicyPtr policy(const std::vector<Cell>& goal, int horizon);
   /// Policy of `task` (its goal cells, goal candidates and secondary objective) covering at least
-  /// its horizon; a task with certain goals and the library's objective shares policy(goal, h).
+  /// its horizon. A request with a longer horizon than the stored policy synthesizes a new one
+  /// (levels up to the old horizon are identical). A prefetched task is taken from the worker
+  /// (waiting for it if needed). Tasks with the same goal description share one policy.
   TaskPolicyPtr policy(const TaskSpec& task);
+  /// The same for certain goal cells and the library's objective (benches, tests).
+  TaskPolicyPtr policy(const std::vector<Cell>& goal, int horizon);
 
   /// Starts the worker thread; the team state prefetches the tasks of the next `lookahead_steps`
   /// steps (>= 1). Call once, before the first policy().
   void startWorker(int lookahead_steps);
   int lookaheadSteps() const { return lookahead_; }
-  /// Queues `goal` for the worker unless it is stored or queued with at least `horizon`.
-  /// No-op without a worker.
-  void prefetch(const std::vector<Cell>& goal, int horizon);
-  /// The same for `task`; tasks with goal candidates or another objective are not prefetched
-  /// (policy(task) synthesizes them in the step).
+  /// Queues `task` for the worker unless its goal is stored or queued with at least its
+  /// horizon. No-op without a worker.
   void prefetch(const TaskSpec& task);
 
   /// Drops every stored policy that nothing outside the library holds; returns how many.
@@ -82,17 +80,24 @@ class PolicyLibrary {
   int peakStored() const;
 
  private:
+  /// What a policy depends on besides the horizon: sorted goal cells, sorted goal candidates,
+  /// the secondary objective.
+  using Key = std::tuple<std::vector<Cell>, std::vector<int>, int>;
   struct Pending {
     int horizon = 0;
     std::shared_future<TaskPolicyPtr> result;
   };
   struct Job {
-    std::vector<Cell> key;
+    Key key;
     int horizon = 0;
     std::promise<TaskPolicyPtr> result;
   };
-  TaskPolicyPtr synthesize(const std::vector<Cell>& key, int horizon) const;
-  void store(const std::vector<Cell>& key, const TaskPolicyPtr& p);  // mutex held
+  static Key keyOf(const TaskSpec& task);
+  TaskPolicyPtr synthesize(const Key& key, int horizon) const;
+  /// The stored policy of `key` if it covers `horizon`, else nullptr (mutex held).
+  TaskPolicyPtr storedFor(const Key& key, int horizon) const;
+  void store(const Key& key, const TaskPolicyPtr& p);  // mutex held
+  TaskPolicyPtr claimPending(const Key& key, std::unique_lock<std::mutex>& lock);
   void workerLoop();
 
   const Momdp& model_;
@@ -100,11 +105,8 @@ class PolicyLibrary {
   SynthesisOptions options_;
   Belief prior_;
   mutable std::mutex mutex_;
-  std::map<std::vector<Cell>, TaskPolicyPtr> cache_;
-  /// Tasks with goal candidates or another objective: (goal cells, candidates, objective).
-  /// Synthesized in the step (no prefetch), evicted like cache_.
-  std::map<std::tuple<std::vector<Cell>, std::vector<int>, int>, TaskPolicyPtr> task_cache_;
-  std::map<std::vector<Cell>, Pending> pending_;  // queued or being synthesized by the worker
+  std::map<Key, TaskPolicyPtr> cache_;
+  std::map<Key, Pending> pending_;  // queued or being synthesized by the worker
   std::deque<Job> jobs_;
   std::condition_variable wake_;
   std::thread worker_;
