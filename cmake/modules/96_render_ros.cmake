@@ -15,7 +15,7 @@ dtpp_ros_node(NAME snapshot_node MAIN src/nodes/snapshot_main.cpp LIBS dtpp_ros_
 
 if(CATKIN_ENABLE_TESTING)
   add_executable(snapshot_checker EXCLUDE_FROM_ALL ${PROJECT_SOURCE_DIR}/test/ros/snapshot_checker.cpp)
-  target_link_libraries(snapshot_checker dtpp_ros gtest)
+  target_link_libraries(snapshot_checker dtpp_record_check dtpp_ros gtest)
   add_dependencies(tests snapshot_checker)
 endif()
 

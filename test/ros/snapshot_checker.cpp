@@ -11,12 +11,11 @@
 #include <std_srvs/Trigger.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <regex>
-#include <thread>
 
+#include "checker_wait.hpp"
 #include "dtpp/core/scenario.hpp"
 #include "dtpp/render/offscreen_renderer.hpp"
 #include "dtpp/render/trace_reader.hpp"
@@ -28,12 +27,8 @@
 namespace dtpp {
 namespace {
 
-// DTPP_TEST_TIME_SCALE (default 1) multiplies every wait below (README, "Running the tests").
-double timeScale() {
-  const char* text = std::getenv("DTPP_TEST_TIME_SCALE");
-  const double v = text ? std::atof(text) : 1.0;
-  return v > 0.0 ? v : 1.0;
-}
+using test::spinUntil;
+using test::testTimeScale;
 
 struct Params {
   std::string scenario, trace, output_dir;
@@ -44,14 +39,18 @@ Params g;
 
 std::string snapViaService() {
   const std::string name = "/snapshot_node/snap";
-  if (!ros::service::waitForService(name, ros::Duration(30.0 * timeScale()))) return "";
-  // The service fails until the latched markers have reached snapshot_node.
-  for (int attempt = 0; attempt < static_cast<int>(300 * timeScale()); ++attempt) {
-    std_srvs::Trigger srv;
-    if (ros::service::call(name, srv) && srv.response.success) return srv.response.message;
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
-  return "";
+  if (!ros::service::waitForService(name, ros::Duration(30.0 * testTimeScale()))) return "";
+  // The service fails until the latched markers have reached snapshot_node (its answer says so).
+  std::string png;
+  spinUntil(
+      [&] {
+        std_srvs::Trigger srv;
+        if (!ros::service::call(name, srv) || !srv.response.success) return false;
+        png = srv.response.message;
+        return true;
+      },
+      30.0, 0.1);
+  return png;
 }
 
 // The camera snapshot_node uses with ~view top and ~distance: TopDownOrtho at the centre of the
@@ -182,18 +181,19 @@ TEST_F(SnapshotTest, TimerWritesNumberedSnapshots) {
   ASSERT_FALSE(service_png_.empty());
   const std::regex pattern("snapshot_([0-9]{4})\\.png");
   std::vector<int> indices;
-  // Period 0.25 s: a few files within 20 s.
-  for (int wait = 0; wait < static_cast<int>(200 * timeScale()); ++wait) {
-    indices.clear();
-    for (const auto& e : std::filesystem::directory_iterator(g.output_dir)) {
-      std::smatch m;
-      const std::string name = e.path().filename().string();
-      if (std::regex_match(name, m, pattern)) indices.push_back(std::stoi(m[1].str()));
-    }
-    if (indices.size() >= 4) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
-  ASSERT_GE(indices.size(), 4u) << "waited " << 20 * timeScale()
+  // Period 0.25 s: the timer's files appear in the output directory.
+  spinUntil(
+      [&] {
+        indices.clear();
+        for (const auto& e : std::filesystem::directory_iterator(g.output_dir)) {
+          std::smatch m;
+          const std::string name = e.path().filename().string();
+          if (std::regex_match(name, m, pattern)) indices.push_back(std::stoi(m[1].str()));
+        }
+        return indices.size() >= 4;
+      },
+      20.0, 0.1);
+  ASSERT_GE(indices.size(), 4u) << "waited " << 20 * testTimeScale()
                                 << " s for four timer snapshots in " << g.output_dir;
   std::sort(indices.begin(), indices.end());
   for (size_t k = 0; k < indices.size(); ++k) EXPECT_EQ(indices[k], static_cast<int>(k));
