@@ -202,6 +202,31 @@ void randomizeMessage(dtpp_lcm::ack_t& m, const MessageLimits& lim, std::mt19937
   m.resend_round = resend ? uniformInt(rng, -1, std::min(lim.max_iterations, 100)) : A::NONE;
 }
 
+void randomizeMessage(dtpp_lcm::task_values_t& m, const MessageLimits& lim, std::mt19937_64& rng) {
+  m.step = randomStep(lim, rng);
+  m.task = uniformInt(rng, 0, 1 << 20);
+  m.task_digest = static_cast<std::int64_t>(rng());
+  m.state_digest = static_cast<std::int64_t>(rng());
+  m.steps_to_go.clear();
+  m.states.clear();
+  m.reach.clear();
+  m.value.clear();
+  m.actions.clear();
+  const int n = uniformInt(rng, 0, std::min(lim.max_value_entries, 8));
+  const int states = std::min(lim.num_states, 1 << 12);
+  const int h = uniformInt(rng, 0, std::min(lim.max_step, 20));
+  for (int i = 0, s = -1; i < n; ++i) {
+    s += uniformInt(rng, 1, 4);  // ascending points
+    if (s >= states) break;
+    m.steps_to_go.push_back(h);
+    m.states.push_back(s);
+    m.reach.push_back(uniformReal(rng, 0.0, 1.0));
+    m.value.push_back(uniformReal(rng, -50.0, 0.0));
+    m.actions.push_back(uniformInt(rng, 0, lim.num_actions - 1));
+  }
+  normalizeCounts(m);
+}
+
 dtpp_lcm::header_t makeHeader(const TransportConfig& config, AgentId sender, std::int64_t seq) {
   dtpp_lcm::header_t h;
   h.protocol_version = kTeamProtocolVersion;
@@ -287,9 +312,10 @@ std::vector<std::uint8_t> mutateBytes(const std::vector<std::uint8_t>& in, std::
             dtpp_lcm::barrier_t::getHash(),        dtpp_lcm::maxsum_batch_t::getHash(),
             dtpp_lcm::resolution_t::getHash(),     dtpp_lcm::task_announce_t::getHash(),
             dtpp_lcm::heartbeat_t::getHash(),      dtpp_lcm::join_request_t::getHash(),
-            dtpp_lcm::state_transfer_t::getHash(), dtpp_lcm::ack_t::getHash()};
-        const int k = uniformInt(rng, 0, 8);
-        writeAt<std::uint64_t>(buf, 0, k < 8 ? static_cast<std::uint64_t>(kHashes[k]) : rng());
+            dtpp_lcm::state_transfer_t::getHash(), dtpp_lcm::ack_t::getHash(),
+            dtpp_lcm::task_values_t::getHash()};
+        const int k = uniformInt(rng, 0, 9);
+        writeAt<std::uint64_t>(buf, 0, k < 9 ? static_cast<std::uint64_t>(kHashes[k]) : rng());
         break;
       }
       default: {  // NaN / infinity / huge double somewhere

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 namespace dtpp {
@@ -284,5 +285,34 @@ void normalizeCounts(dtpp_lcm::state_transfer_t& m) {
 }
 
 void normalizeCounts(dtpp_lcm::ack_t&) {}
+
+void normalizeCounts(dtpp_lcm::task_values_t& m) {
+  m.num_entries = wireCount(m.steps_to_go.size());
+}
+
+// Value hosting: bounded, index-aligned, points sorted without repeats, valid states and
+// actions, V_G in [0, 1], V_J <= 0, all finite.
+const char* checkMessage(const dtpp_lcm::task_values_t& m, const MessageLimits& lim) {
+  if (!stepOk(m.step, lim)) return "values.step out of range";
+  if (m.task < 0 || m.task > (1 << 20)) return "values.task outside [0, 2^20]";
+  if (!countOk(m.num_entries, m.steps_to_go, lim.max_value_entries)) return "values.num_entries";
+  const std::size_t n = m.steps_to_go.size();
+  if (m.states.size() != n || m.reach.size() != n || m.value.size() != n || m.actions.size() != n)
+    return "values arrays of different sizes";
+  for (std::size_t i = 0; i < n; ++i) {
+    if (m.steps_to_go[i] < 0 || m.steps_to_go[i] > lim.max_step)
+      return "values.steps_to_go out of range";
+    if (m.states[i] < 0 || m.states[i] >= lim.num_states) return "values.states out of range";
+    if (i > 0 && std::make_pair(m.steps_to_go[i], m.states[i]) <=
+                     std::make_pair(m.steps_to_go[i - 1], m.states[i - 1]))
+      return "values points not ascending";
+    if (!std::isfinite(m.reach[i]) || m.reach[i] < 0.0 || m.reach[i] > 1.0)
+      return "values.reach outside [0, 1]";
+    if (!std::isfinite(m.value[i]) || m.value[i] > 0.0)
+      return "values.value positive or not finite";
+    if (m.actions[i] < 0 || m.actions[i] >= lim.num_actions) return "values.actions out of range";
+  }
+  return nullptr;
+}
 
 }  // namespace dtpp

@@ -20,6 +20,8 @@ const char* teamChannelSuffix(TeamChannel c) {
       return "STATE";
     case TeamChannel::kAck:
       return "ACK";
+    case TeamChannel::kValues:
+      return "VALUES";
   }
   return "UNKNOWN";
 }

@@ -44,6 +44,15 @@ void MessageStore::put(const ReadyMessage& m) {
   readys_[{m.step, m.sender}] = m;
 }
 
+void MessageStore::put(const TaskValuesMessage& m) {
+  values_[{m.step, m.task, m.host}] = m;
+}
+
+const TaskValuesMessage* MessageStore::values(Time t, TaskId task, AgentId host) const {
+  auto it = values_.find({t, task, host});
+  return it == values_.end() ? nullptr : &it->second;
+}
+
 const BarrierMessage* MessageStore::barrier(Time t, AgentId sender) const {
   auto it = barriers_.find({t, sender});
   return it == barriers_.end() ? nullptr : &it->second;
@@ -83,6 +92,7 @@ void MessageStore::request(TeamChannel channel, AgentId target, Time t, int roun
 void MessageStore::purge(Time t, AgentId sender) {
   eraseIf(batches_, [&](const auto& k) { return std::get<0>(k) == t && std::get<2>(k) == sender; });
   readys_.erase({t, sender});
+  eraseIf(values_, [&](const auto& k) { return std::get<0>(k) == t && std::get<2>(k) == sender; });
 }
 
 void MessageStore::forget(Time before) {
@@ -92,11 +102,13 @@ void MessageStore::forget(Time before) {
   eraseIf(batches_, old);
   eraseIf(resolutions_, old);
   eraseIf(readys_, old);
+  eraseIf(values_, old);
 }
 
 void MessageStore::dropOwnAttempt(Time t) {
   eraseIf(batches_, [&](const auto& k) { return std::get<0>(k) == t && std::get<2>(k) == self_; });
   readys_.erase({t, self_});
+  eraseIf(values_, [&](const auto& k) { return std::get<0>(k) == t && std::get<2>(k) == self_; });
   eraseIf(history_, [&](const auto& k) {
     return std::get<1>(k) == t && std::get<0>(k) != static_cast<int>(TeamChannel::kBarrier);
   });
@@ -107,6 +119,7 @@ void MessageStore::clear() {
   batches_.clear();
   resolutions_.clear();
   readys_.clear();
+  values_.clear();
   history_.clear();
   latest_ = nullptr;
 }

@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "dtpp/runtime/task_wire.hpp"
+#include "dtpp/runtime/value_hosting.hpp"
 #include "planner_runtime_impl.hpp"
 
 namespace dtpp {
@@ -31,6 +32,7 @@ PlannerRuntime::Impl::Impl(const Scenario& s, const Momdp& planning, const Momdp
                            PolicyLibrary& library, AgentId id, TeamTransport& tr, RobotLink& link,
                            ClosedLoopOptions opt, RuntimeOptions r)
     : scenario(s),
+      library(library),
       self(id),
       options(opt),
       rt(std::move(r)),
@@ -46,6 +48,12 @@ PlannerRuntime::Impl::Impl(const Scenario& s, const Momdp& planning, const Momdp
       state(s, execution, library, opt.seed, !rt.external_tasks),
       planner(planning, state.scenario().world, opt.planner),
       joint(planner, agents, opt.planner.local_resolution) {
+  if (rt.value_hosting) {
+    state.deferPolicies();
+    // Prefetch only what we will host under the current view.
+    state.setPrefetchFilter(
+        [this](const TaskSpec& k) { return taskHost(k.id, membership.view()) == self; });
+  }
   subscribe();
   store.setDuties([this] { republishPending(); }, [this] { heartbeat(); });
   if (rt.stop_requested)
@@ -64,6 +72,7 @@ void PlannerRuntime::Impl::subscribe() {
   h.max_sum = [this](const Peer&, const MaxSumBatch& m) { store.put(m); };
   h.resolution = [this](const Peer&, const ResolutionMessage& m) { store.put(m); };
   h.ready = [this](const Peer&, const ReadyMessage& m) { store.put(m); };
+  h.values = [this](const Peer&, const TaskValuesMessage& m) { store.put(m); };
   h.resend = [this](const Peer&, const ResendRequest& m) { store.resend(m); };
   h.heartbeat = [this](const Peer&, const HeartbeatMessage& m) { membership.noteStep(m.step); };
   h.announcement = [this](const Peer& p, const TaskAnnouncement& m) { relay.onAnnouncement(p, m); };
@@ -127,6 +136,7 @@ Time PlannerRuntime::Impl::join() {
   admission.reset();
   const Time t = joiner.join(total_steps, state, assignment);
   if (joiner.joining()) return t;  // the team has finished
+  if (rt.value_hosting) installOwnPolicies();
   membership.commit(state.alive());
   relay.resetJoined(state);
   for (AgentId m : membership.view()) membership.heardNow(m);

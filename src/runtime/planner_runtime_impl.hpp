@@ -62,6 +62,10 @@ struct PlannerRuntime::Impl {
                                                      const RuntimeTeamState& snapshot,
                                                      RuntimeStepRecord& rec);
   void commit(Time t, const StepAgreement& agreed, RuntimeStepRecord& rec);
+  /// Value hosting, between steps 3 and 4: host our tasks' values, install everyone's.
+  std::optional<StepInterrupt> valuesRound(Time t, const std::set<AgentId>& v);
+  /// Joined: the transferred tasks get their policies (the evidence of the next step may ask).
+  void installOwnPolicies();
   std::variant<AllocationResult, StepInterrupt> allocate(Time t, const std::set<AgentId>& v,
                                                          const AllocationProblem& problem);
   std::variant<std::optional<AgentId>, StepInterrupt> ready(Time t, const std::set<AgentId>& v);
@@ -73,6 +77,7 @@ struct PlannerRuntime::Impl {
   void finish(Time done, const Cell& cell);
 
   const Scenario& scenario;
+  PolicyLibrary& library;
   AgentId self;
   ClosedLoopOptions options;
   RuntimeOptions rt;
@@ -98,6 +103,7 @@ struct PlannerRuntime::Impl {
   bool fresh_join = false;  // the step in progress is our first since (re)joining
   int mismatches = 0;
   bool fault_done = false;
+  std::set<TaskId> hosted;  // tasks this robot has hosted (value hosting)
 
   mutable std::mutex status_mutex;
   RuntimeStatus st;

@@ -113,6 +113,9 @@ std::variant<StepAgreement, StepInterrupt> PlannerRuntime::Impl::attempt(
     rec.digests_agree = rec.digests_agree && other.task_digest == evidence.task_digest &&
                         other.state_digest == evidence.state_digest;
   }
+  // Values round (value hosting): every live task's policy or its host's table.
+  if (rt.value_hosting)
+    if (auto stop = valuesRound(t, v)) return *stop;
   // 4. Allocation among V_t.
   out.problem = planner.allocationProblem(t, state.aliveCells(), state.belief(),
                                           JointActions::allocationTasks(state));

@@ -8,6 +8,7 @@
 #include <dtpp_lcm/resolution_t.hpp>
 #include <dtpp_lcm/state_transfer_t.hpp>
 #include <dtpp_lcm/task_announce_t.hpp>
+#include <dtpp_lcm/task_values_t.hpp>
 
 #include <climits>
 
@@ -210,6 +211,14 @@ void TeamWire::subscribe(TeamHandlers h) {
                                       {m.members.begin(), m.members.end()},
                                       {m.actions.begin(), m.actions.end()}});
   });
+  subscribeAccepted<dtpp_lcm::task_values_t>(transport_, h, [h](const dtpp_lcm::task_values_t& m) {
+    if (!h.values) return;
+    TaskValuesMessage v{m.step, m.header.sender, m.task, m.task_digest, m.state_digest, {}};
+    v.entries.reserve(m.steps_to_go.size());
+    for (std::size_t i = 0; i < m.steps_to_go.size(); ++i)
+      v.entries.push_back({m.steps_to_go[i], m.states[i], {m.reach[i], m.value[i], m.actions[i]}});
+    h.values(peerOf(m.header), v);
+  });
   subscribeAccepted<dtpp_lcm::heartbeat_t>(transport_, h, [h](const dtpp_lcm::heartbeat_t& m) {
     if (h.heartbeat)
       h.heartbeat(peerOf(m.header), {m.step, static_cast<RobotPhase>(m.phase), fromWire(m.cell)});
@@ -268,6 +277,22 @@ void TeamWire::publish(const ResolutionMessage& m) {
   r.members.assign(m.members.begin(), m.members.end());
   r.actions.assign(m.actions.begin(), m.actions.end());
   transport_.publish(r);
+}
+
+void TeamWire::publish(const TaskValuesMessage& m) {
+  dtpp_lcm::task_values_t v{};
+  v.step = m.step;
+  v.task = m.task;
+  v.task_digest = m.task_digest;
+  v.state_digest = m.state_digest;
+  for (const TaskValueEntry& e : m.entries) {
+    v.steps_to_go.push_back(e.steps_to_go);
+    v.states.push_back(e.state);
+    v.reach.push_back(e.value.reach_probability);
+    v.value.push_back(e.value.value_cost);
+    v.actions.push_back(e.value.action);
+  }
+  transport_.publish(v);
 }
 
 void TeamWire::publish(const ReadyMessage& m) {

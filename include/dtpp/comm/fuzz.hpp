@@ -25,6 +25,7 @@ void randomizeMessage(dtpp_lcm::join_request_t& m, const MessageLimits& lim, std
 void randomizeMessage(dtpp_lcm::state_transfer_t& m, const MessageLimits& lim,
                       std::mt19937_64& rng);
 void randomizeMessage(dtpp_lcm::ack_t& m, const MessageLimits& lim, std::mt19937_64& rng);
+void randomizeMessage(dtpp_lcm::task_values_t& m, const MessageLimits& lim, std::mt19937_64& rng);
 
 /// Header as TeamTransport would stamp it for `config` with `sender` and `seq`.
 dtpp_lcm::header_t makeHeader(const TransportConfig& config, AgentId sender, std::int64_t seq);

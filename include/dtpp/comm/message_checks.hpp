@@ -27,6 +27,7 @@ const char* checkMessage(const dtpp_lcm::heartbeat_t& m, const MessageLimits& li
 const char* checkMessage(const dtpp_lcm::join_request_t& m, const MessageLimits& lim);
 const char* checkMessage(const dtpp_lcm::state_transfer_t& m, const MessageLimits& lim);
 const char* checkMessage(const dtpp_lcm::ack_t& m, const MessageLimits& lim);
+const char* checkMessage(const dtpp_lcm::task_values_t& m, const MessageLimits& lim);
 /// Checks of the nested types, used by the above and exposed for tests.
 const char* checkTask(const dtpp_lcm::task_t& t, const MessageLimits& lim);
 const char* checkCell(const dtpp_lcm::cell_t& c, const MessageLimits& lim);
@@ -44,6 +45,7 @@ void normalizeCounts(dtpp_lcm::heartbeat_t& m);
 void normalizeCounts(dtpp_lcm::join_request_t& m);
 void normalizeCounts(dtpp_lcm::state_transfer_t& m);
 void normalizeCounts(dtpp_lcm::ack_t& m);
+void normalizeCounts(dtpp_lcm::task_values_t& m);
 void normalizeCounts(dtpp_lcm::task_t& t);
 
 }  // namespace dtpp

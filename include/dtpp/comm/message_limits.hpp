@@ -31,13 +31,16 @@ struct MessageLimits {
   int num_goal_candidates = 30;
 
   /// Size bounds (the wire format caps every array at 32767 elements anyway).
-  int max_team_size = 1024;      ///< members, acks, robots lists
-  int max_tasks = 1024;          ///< tasks per announcement / state transfer
-  int max_domain = 1025;         ///< values per max-sum message (|M^i| <= max_tasks + 1)
-  int max_entries = 16384;       ///< max-sum messages per batch
-  int max_goal_cells = 4096;     ///< cells per goal set
-  int max_reward_levels = 1025;  ///< entries of [r_0, r_1, ...]
-  int max_belief_size = 32767;   ///< |E|
+  int max_team_size = 1024;       ///< members, acks, robots lists
+  int max_tasks = 1024;           ///< tasks per announcement / state transfer
+  int max_domain = 1025;          ///< values per max-sum message (|M^i| <= max_tasks + 1)
+  int max_entries = 16384;        ///< max-sum messages per batch
+  int max_goal_cells = 4096;      ///< cells per goal set
+  int max_reward_levels = 1025;   ///< entries of [r_0, r_1, ...]
+  int max_belief_size = 32767;    ///< |E|
+  int max_value_entries = 32767;  ///< points per task_values_t
+  /// Planning states (task_values_t) are 0 <= s < num_states.
+  int num_states = 1 << 30;
 
   /// |sum_e b(e) - 1| must not exceed this.
   double belief_sum_tolerance = 1e-6;

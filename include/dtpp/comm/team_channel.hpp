@@ -13,6 +13,7 @@
 #include <dtpp_lcm/resolution_t.hpp>
 #include <dtpp_lcm/state_transfer_t.hpp>
 #include <dtpp_lcm/task_announce_t.hpp>
+#include <dtpp_lcm/task_values_t.hpp>
 
 namespace dtpp {
 
@@ -33,16 +34,18 @@ enum class TeamChannel : std::uint8_t {
   kJoin = 5,        ///< dtpp_lcm::join_request_t   DTPP_<team>_JOIN
   kState = 6,       ///< dtpp_lcm::state_transfer_t DTPP_<team>_STATE
   kAck = 7,         ///< dtpp_lcm::ack_t            DTPP_<team>_ACK
+  kValues = 8,      ///< dtpp_lcm::task_values_t    DTPP_<team>_VALUES (value hosting)
 };
-constexpr int kNumTeamChannels = 8;
+constexpr int kNumTeamChannels = 9;
 
 constexpr int channelIndex(TeamChannel c) {
   return static_cast<int>(c);
 }
 /// All channels in index order, for loops.
 constexpr TeamChannel kAllTeamChannels[kNumTeamChannels] = {
-    TeamChannel::kBarrier,   TeamChannel::kMaxSum, TeamChannel::kResolution, TeamChannel::kTask,
-    TeamChannel::kHeartbeat, TeamChannel::kJoin,   TeamChannel::kState,      TeamChannel::kAck};
+    TeamChannel::kBarrier, TeamChannel::kMaxSum,    TeamChannel::kResolution,
+    TeamChannel::kTask,    TeamChannel::kHeartbeat, TeamChannel::kJoin,
+    TeamChannel::kState,   TeamChannel::kAck,       TeamChannel::kValues};
 
 /// "BARRIER", "MAXSUM", ...
 const char* teamChannelSuffix(TeamChannel c);
@@ -84,6 +87,10 @@ template <>
 struct ChannelOf<dtpp_lcm::ack_t> {
   static constexpr TeamChannel value = TeamChannel::kAck;
 };
+template <>
+struct ChannelOf<dtpp_lcm::task_values_t> {
+  static constexpr TeamChannel value = TeamChannel::kValues;
+};
 
 /// Calls f(Msg{}) with a default-constructed value of channel c's message type, e.g. to run
 /// the same generic code over every channel. All branches must return the same type.
@@ -104,6 +111,8 @@ decltype(auto) visitChannelType(TeamChannel c, F&& f) {
       return f(dtpp_lcm::join_request_t{});
     case TeamChannel::kState:
       return f(dtpp_lcm::state_transfer_t{});
+    case TeamChannel::kValues:
+      return f(dtpp_lcm::task_values_t{});
     case TeamChannel::kAck:
       break;
   }

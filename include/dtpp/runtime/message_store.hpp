@@ -29,10 +29,12 @@ class MessageStore {
   void put(const MaxSumBatch& m);
   void put(const ResolutionMessage& m);
   void put(const ReadyMessage& m);
+  void put(const TaskValuesMessage& m);
   const BarrierMessage* barrier(Time t, AgentId sender) const;
   const MaxSumRound* batch(Time t, int round, AgentId sender) const;
   const ResolutionMessage* resolution(Time t, AgentId host) const;
   const ReadyMessage* ready(Time t, AgentId sender) const;
+  const TaskValuesMessage* values(Time t, TaskId task, AgentId host) const;
 
   // ---- sent
   /// Publishes now, remembers `publish` for re-sends of (channel, t, round) and as the latest.
@@ -92,6 +94,7 @@ class MessageStore {
   std::map<std::tuple<Time, int, AgentId>, MaxSumRound> batches_;
   std::map<std::pair<Time, AgentId>, ResolutionMessage> resolutions_;
   std::map<std::pair<Time, AgentId>, ReadyMessage> readys_;
+  std::map<std::tuple<Time, TaskId, AgentId>, TaskValuesMessage> values_;
   std::map<std::tuple<int, Time, int>, std::function<void()>> history_;
   std::function<void()> latest_;
   std::function<void()> on_resend_, on_heartbeat_, before_poll_;

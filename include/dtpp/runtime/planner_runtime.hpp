@@ -99,6 +99,10 @@ struct RuntimeOptions {
   /// Source of every timeout and period; nullptr: the steady clock. A test clock
   /// (ManualRuntimeClock) lets a test drive time.
   std::shared_ptr<RuntimeClock> clock;
+  /// Value hosting (docs/runtime.md "Values round"): each live task's policy is synthesized by
+  /// its host only (taskHost over V_t), which sends the step's values to the others; false:
+  /// every robot synthesizes every task (the earlier protocol). Decisions are the same.
+  bool value_hosting = true;
   /// Asked before every wait of run() (about every millisecond while waiting); true ends run()
   /// with RuntimeStopped, e.g. on Ctrl-C or a lost ROS master in planner_node. Empty: never.
   std::function<bool()> stop_requested;
@@ -131,6 +135,8 @@ struct RuntimeStatus {
   int restarts = 0;
   int rejected_tasks = 0;
   int protocol_violations = 0;
+  int tasks_hosted = 0;    ///< value hosting: distinct tasks this robot has hosted
+  int values_refused = 0;  ///< received tables not used (digest or points differ): synthesized
 };
 
 class TeamTimeout : public std::runtime_error {

@@ -10,6 +10,7 @@
 
 #include "dtpp/comm/team_channel.hpp"
 #include "dtpp/core/grid_world.hpp"
+#include "dtpp/core/loop/value_table_policy.hpp"
 #include "dtpp/core/scenario.hpp"
 #include "dtpp/runtime/distributed_max_sum.hpp"
 
@@ -56,6 +57,17 @@ struct ResolutionMessage {
   std::int64_t input_digest = 0;
   std::vector<AgentId> members;
   std::vector<ActionId> actions;  ///< per member
+};
+
+/// Value hosting: the values of task `task`'s policy at the points of step `step`, from the
+/// task's host, with the digests of the host's state of the step (after the evidence).
+struct TaskValuesMessage {
+  Time step = 0;
+  AgentId host = 0;  ///< filled on receipt
+  TaskId task = 0;
+  std::int64_t task_digest = 0;
+  std::int64_t state_digest = 0;
+  std::vector<TaskValueEntry> entries;  ///< sorted by (steps_to_go, state)
 };
 
 /// ready(t); the lowest member's names the robot admitted at t + 1.

@@ -24,6 +24,7 @@ struct TeamHandlers {
   std::function<void(const Peer&, const MaxSumBatch&)> max_sum;
   std::function<void(const Peer&, const ResolutionMessage&)> resolution;
   std::function<void(const Peer&, const ReadyMessage&)> ready;
+  std::function<void(const Peer&, const TaskValuesMessage&)> values;
   std::function<void(const Peer&, const ResendRequest&)> resend;
   std::function<void(const Peer&, const HeartbeatMessage&)> heartbeat;
   std::function<void(const Peer&, const TaskAnnouncement&)> announcement;
@@ -54,6 +55,7 @@ class TeamWire {
   std::function<void()> publisher(Time step, const MaxSumRound& round, const FactorGraph& graph);
   void publish(const ResolutionMessage& m);
   void publish(const ReadyMessage& m);
+  void publish(const TaskValuesMessage& m);
   void publish(const ResendRequest& m);
   void publish(const HeartbeatMessage& m);
   void publish(const TaskAnnouncement& m);

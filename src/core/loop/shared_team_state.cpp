@@ -70,7 +70,9 @@ SharedTeamState::SharedTeamState(const SharedTeamState& o)
       cells_(o.cells_),
       alive_(o.alive_),
       departed_(o.departed_),
-      belief_(o.belief_) {}
+      belief_(o.belief_),
+      defer_policies_(o.defer_policies_),
+      prefetch_filter_(o.prefetch_filter_) {}
 
 // TaskBook and TaskGenerator hold references (no assignment): rebuild them by copy.
 SharedTeamState& SharedTeamState::operator=(const SharedTeamState& o) {
@@ -90,7 +92,14 @@ SharedTeamState& SharedTeamState::operator=(const SharedTeamState& o) {
   alive_ = o.alive_;
   departed_ = o.departed_;
   belief_ = o.belief_;
+  defer_policies_ = o.defer_policies_;
+  prefetch_filter_ = o.prefetch_filter_;
   return *this;
+}
+
+void SharedTeamState::deferPolicies() {
+  defer_policies_ = true;
+  book_->deferPolicies(true);
 }
 
 void SharedTeamState::begin() {
@@ -121,7 +130,8 @@ void SharedTeamState::prefetchAhead() const {
         coming.push_back(k);
       }
     }
-    for (const TaskSpec& k : coming) library_->prefetch(k);
+    for (const TaskSpec& k : coming)
+      if (!prefetch_filter_ || prefetch_filter_(k)) library_->prefetch(k);
   }
 }
 
@@ -240,6 +250,7 @@ void SharedTeamState::restore(Time t, const std::map<AgentId, Cell>& cells,
     throw std::invalid_argument("state transfer: unknown robot");
   std::optional<TaskBook> book;
   book.emplace(*book_scenario_, *library_);
+  book->deferPolicies(defer_policies_);
   for (const TaskWithArrivals& k : tasks) {
     for (const Cell& c : k.task.goal)
       if (world.stateOf(c) < 0) throw std::invalid_argument("state transfer: goal not a state");

@@ -36,7 +36,7 @@ void TaskBook::recordArrivals(ActiveTask& active, const std::map<AgentId, Cell>&
 void TaskBook::add(const TaskSpec& task, Time now, const std::map<AgentId, Cell>& cells) {
   if (!seen_.insert(task.id).second)
     throw std::invalid_argument("TaskBook: duplicate task id " + std::to_string(task.id));
-  ActiveTask active{task, library_.policy(task), {}};
+  ActiveTask active{task, defer_policies_ ? nullptr : library_.policy(task), {}};
   if (now >= task.t0) recordArrivals(active, cells);
   tasks_.emplace(task.id, std::move(active));
 }

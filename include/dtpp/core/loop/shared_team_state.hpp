@@ -12,6 +12,7 @@
 //  - it can be rebuilt from a state transfer (restore()), task generator included.
 // Both run the same apply(), which is what keeps the decentralized team bit-identical to dtpp_run.
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -97,6 +98,16 @@ class SharedTeamState {
   const TaskBook& book() const { return *book_; }
   bool internalTasks() const { return internal_tasks_; }
 
+  /// Value hosting (docs/runtime.md "Values round"): tasks enter without a policy, which the
+  /// runtime installs per step (setPolicy); kept by copies and restore().
+  void deferPolicies();
+  void setPolicy(TaskId id, TaskPolicyPtr policy) { book_->setPolicy(id, std::move(policy)); }
+  /// Only tasks for which `filter` is true are prefetched (empty: all), e.g. those this robot
+  /// will host.
+  void setPrefetchFilter(std::function<bool(const TaskSpec&)> filter) {
+    prefetch_filter_ = std::move(filter);
+  }
+
  private:
   void updateTasks(Time t);
   /// Announces to the library the scenario and generated tasks of steps t + 1 .. t + L (L = its
@@ -117,6 +128,8 @@ class SharedTeamState {
   std::set<AgentId> alive_;
   std::map<AgentId, std::vector<Cell>> departed_;
   Belief belief_;
+  bool defer_policies_ = false;
+  std::function<bool(const TaskSpec&)> prefetch_filter_;
 };
 
 }  // namespace dtpp

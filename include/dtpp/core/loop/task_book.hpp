@@ -17,6 +17,7 @@ namespace dtpp {
 /// A task of the set with its policy and the candidates that have arrived.
 struct ActiveTask {
   TaskSpec task;
+  /// Null in a book with deferred policies until the step's policy is installed (setPolicy).
   TaskPolicyPtr policy;
   std::set<AgentId> arrived;
 };
@@ -52,6 +53,14 @@ class TaskBook {
   const std::map<TaskId, ActiveTask>& tasks() const { return tasks_; }
   int tasksSeen() const { return static_cast<int>(seen_.size()); }
 
+  /// defer = true: add() leaves the policy null (the decentralized runtime with value hosting
+  /// installs a policy or a host's value table per step with setPolicy); false: add() takes the
+  /// library's policy (closed loop, dtpp_run).
+  void deferPolicies(bool defer) { defer_policies_ = defer; }
+  bool policiesDeferred() const { return defer_policies_; }
+  /// Installs the policy of task `id` (std::out_of_range for a task not in the book).
+  void setPolicy(TaskId id, TaskPolicyPtr policy) { tasks_.at(id).policy = std::move(policy); }
+
  private:
   void recordArrivals(ActiveTask& task, const std::map<AgentId, Cell>& cells);
 
@@ -60,6 +69,7 @@ class TaskBook {
   std::optional<TaskGenerator> generator_;
   std::map<TaskId, ActiveTask> tasks_;
   std::set<TaskId> seen_;
+  bool defer_policies_ = false;
 };
 
 }  // namespace dtpp
