@@ -165,6 +165,59 @@ TEST(MessageChecks, Resolution) {
            }}});
 }
 
+// Value hosting: bounded, aligned, ascending points, valid states and actions, V_G in [0, 1],
+// V_J <= 0, finite.
+TEST(MessageChecks, TaskValues) {
+  dtpp_lcm::task_values_t v{};
+  v.step = 3;
+  v.task = 7;
+  v.steps_to_go = {2, 5, 5};
+  v.states = {9, 0, 19};
+  v.reach = {0.0, 1.0, 0.25};
+  v.value = {-3.5, 0.0, -1.0};
+  v.actions = {4, 0, 2};
+  normalizeCounts(v);
+  using M = dtpp_lcm::task_values_t;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  MessageLimits lim = limits();
+  lim.num_states = 20;
+  lim.max_value_entries = 3;
+  ASSERT_EQ(checkMessage(v, lim), nullptr);
+  const std::vector<std::pair<std::string, std::function<void(M&)>>> cases{
+      {"step", [](M& m) { m.step = -1; }},
+      {"task", [](M& m) { m.task = -1; }},
+      {"task", [](M& m) { m.task = (1 << 20) + 1; }},
+      {"num_entries", [](M& m) { m.num_entries = 2; }},
+      {"num_entries",
+       [](M& m) {
+         m.steps_to_go.push_back(6), m.states.push_back(1), m.reach.push_back(0.5),
+             m.value.push_back(-1.0), m.actions.push_back(0), normalizeCounts(m);
+       }},
+      {"different sizes", [](M& m) { m.reach.pop_back(); }},
+      {"steps_to_go", [](M& m) { m.steps_to_go[0] = -1; }},
+      {"states out of range", [](M& m) { m.states[2] = 20; }},
+      {"states out of range", [](M& m) { m.states[0] = -1; }},
+      {"not ascending", [](M& m) { m.states[2] = 0; }},
+      {"not ascending", [](M& m) { m.steps_to_go[0] = 6; }},
+      {"reach", [](M& m) { m.reach[1] = 1.0000001; }},
+      {"reach", [](M& m) { m.reach[0] = -0.1; }},
+      {"reach", [nan](M& m) { m.reach[2] = nan; }},
+      {"value", [](M& m) { m.value[1] = 1e-300; }},
+      {"value", [inf](M& m) { m.value[0] = -inf; }},
+      {"value", [nan](M& m) { m.value[2] = nan; }},
+      {"actions", [](M& m) { m.actions[1] = 5; }},
+      {"actions", [](M& m) { m.actions[0] = -1; }}};
+  for (const auto& c : cases) {
+    M m = v;
+    c.second(m);
+    const char* why = checkMessage(m, lim);
+    ASSERT_NE(why, nullptr) << "not rejected: " << c.first;
+    EXPECT_NE(std::string(why).find(c.first), std::string::npos)
+        << "expected '" << c.first << "', got '" << why << "'";
+  }
+}
+
 TEST(MessageChecks, TaskAnnounceAndNestedTask) {
   dtpp_lcm::task_announce_t a{};
   a.step = 5;

@@ -153,6 +153,7 @@ struct TeamResult {
   int view_disagreements = 0;
   int commands_from_dead = 0;
   std::map<AgentId, TransportStats> stats;
+  std::map<AgentId, int> synthesized;  // policies each robot's library synthesized (all lives)
 };
 
 inline RuntimeOptions testRuntimeOptions() {
@@ -228,6 +229,7 @@ inline TeamResult runTeam(const Models& m, std::uint64_t seed, int steps, double
           out.mismatches[id] += runtime.digestMismatches();
           out.status[id] = runtime.status();
           out.stats[id] = transport.stats();
+          out.synthesized[id] = library.synthesized();
           return;
         } catch (const std::exception& e) {
           world.kill(id);

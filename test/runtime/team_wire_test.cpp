@@ -5,6 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
+#include "dtpp/comm/fuzz.hpp"
+#include "dtpp/comm/message_checks.hpp"
+#include "dtpp/comm/message_codec.hpp"
 #include "protocol_parts.hpp"
 
 namespace dtpp {
@@ -116,6 +121,80 @@ TEST(TeamWire, HeartbeatsAndTransferPartsArrive) {
   EXPECT_EQ(parts[0].facts[1].cell, (Cell{2, 1}));
   EXPECT_EQ(parts[0].facts[1].arrived_at, std::nullopt);
   EXPECT_TRUE(parts[0].robots.empty());
+}
+
+// Value hosting: a task's values arrive with the host as sender and the doubles bit for bit;
+// hostile values messages (valid header, bad content) are dropped and counted on VALUES, never
+// delivered.
+TEST(TeamWire, TaskValuesArriveExactlyAndBadOnesAreDroppedAndCounted) {
+  auto bus = std::make_shared<MemoryBus>();
+  const std::vector<AgentId> agents{1, 2, 3};
+  TransportConfig ca = test::RobotParts::config(1, agents),
+                  cb = test::RobotParts::config(2, agents);
+  cb.limits.num_states = 50;
+  MemoryTransport a(bus, ca);
+  MemoryTransport b(bus, cb);
+  TeamWire wa(a, 1), wb(b, 2);
+  std::vector<TaskValuesMessage> got;
+  TeamHandlers h;
+  h.values = [&](const Peer& p, const TaskValuesMessage& m) {
+    EXPECT_EQ(p.id, 1);
+    got.push_back(m);
+  };
+  wb.subscribe(h);
+
+  // Hostile: each a valid task_values_t but for one field, under robot 3's valid header.
+  auto bad = [&](std::int64_t seq, const std::function<void(dtpp_lcm::task_values_t&)>& f) {
+    dtpp_lcm::task_values_t v{};
+    v.header = makeHeader(ca, 3, seq);
+    v.step = 4;
+    v.task = 2;
+    v.steps_to_go = {3, 3};
+    v.states = {1, 7};
+    v.reach = {0.5, 0.75};
+    v.value = {-1.0, -2.0};
+    v.actions = {1, 4};
+    normalizeCounts(v);
+    f(v);
+    const std::vector<std::uint8_t> bytes = encodeMessage(v);
+    ASSERT_FALSE(bytes.empty());
+    a.publishRaw(TeamChannel::kValues, bytes.data(), bytes.size());
+  };
+  const std::vector<std::function<void(dtpp_lcm::task_values_t&)>> attacks{
+      [](auto& v) { v.reach[0] = 1.5; },
+      [](auto& v) { v.value[1] = 0.5; },
+      [](auto& v) { v.value[0] = std::numeric_limits<double>::quiet_NaN(); },
+      [](auto& v) { v.states[1] = 50; },
+      [](auto& v) { v.states[1] = 1; },  // repeated point
+      [](auto& v) { v.actions[0] = 9; },
+      [](auto& v) { v.steps_to_go[0] = -1; },
+      [](auto& v) { v.task = -3; }};
+  std::int64_t seq = 0;
+  for (const auto& attack : attacks) bad(seq++, attack);
+
+  const double third = 1.0 / 3.0;
+  TaskValuesMessage m{6, 1, 11, -42, 987654321, {}};
+  m.entries = {{4, 2, {third, -7.125, 3}}, {4, 9, {1.0, 0.0, 4}}, {6, 0, {0.0, -1e-17, 0}}};
+  wa.publish(m);
+  ASSERT_TRUE(b.spinUntil([&] { return !got.empty(); }, std::chrono::seconds(5)));
+  ASSERT_EQ(got.size(), 1u);
+  const TaskValuesMessage& r = got[0];
+  EXPECT_EQ(r.step, 6);
+  EXPECT_EQ(r.host, 1);
+  EXPECT_EQ(r.task, 11);
+  EXPECT_EQ(r.task_digest, -42);
+  EXPECT_EQ(r.state_digest, 987654321);
+  ASSERT_EQ(r.entries.size(), 3u);
+  for (size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(r.entries[i].steps_to_go, m.entries[i].steps_to_go);
+    EXPECT_EQ(r.entries[i].state, m.entries[i].state);
+    EXPECT_EQ(r.entries[i].value.reach_probability, m.entries[i].value.reach_probability);
+    EXPECT_EQ(r.entries[i].value.value_cost, m.entries[i].value.value_cost);
+    EXPECT_EQ(r.entries[i].value.action, m.entries[i].value.action);
+  }
+  const ChannelCounters& c = b.stats().channels[channelIndex(TeamChannel::kValues)];
+  EXPECT_EQ(c.dropped_out_of_range + c.dropped_malformed, attacks.size());
+  EXPECT_EQ(c.received, 1u);
 }
 
 }  // namespace
