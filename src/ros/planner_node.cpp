@@ -101,13 +101,14 @@ std::string plannerTaskMarkerNamespace(const std::string& ns, AgentId robot) {
 
 std::int64_t plannerFingerprint(const std::string& scenario_text, std::uint64_t seed,
                                 const std::string& allocator, bool local_resolution,
-                                bool external_tasks) {
+                                bool external_tasks, bool value_hosting) {
   return Digest64()
       .addString(scenario_text)
       .addInt(static_cast<std::int64_t>(seed))
       .addString(allocator)
       .addInt(local_resolution)
       .addInt(external_tasks)
+      .addInt(value_hosting)
       .value();
 }
 
@@ -153,11 +154,13 @@ struct PlannerNode::Impl {
     cfg.incarnation = static_cast<std::int64_t>(ros::WallTime::now().toNSec());
     cfg.fingerprint = plannerFingerprint(
         params.scenario_text, params.loop.seed, toString(params.loop.planner.allocator),
-        params.loop.planner.local_resolution, params.runtime.external_tasks);
+        params.loop.planner.local_resolution, params.runtime.external_tasks,
+        params.runtime.value_hosting);
     for (const AgentSpec& a : scenario.agents) cfg.limits.agents.push_back(a.id);
     cfg.limits.grid_width = scenario.world.width();
     cfg.limits.grid_height = scenario.world.height();
     cfg.limits.num_goal_candidates = scenario.world.numGoalCandidates();
+    cfg.limits.num_states = scenario.world.numStates();
     // Observations carry every environment component: uncertain cells, then goal candidates.
     cfg.limits.num_observations = 1 << scenario.world.numEnvComponents();
     cfg.loss.seed = static_cast<std::uint64_t>(robot_id) * 7919 + params.loop.seed;
@@ -237,6 +240,9 @@ struct PlannerNode::Impl {
                      {"done", done},
                      {"restarts", s.restarts},
                      {"protocol_violations", s.protocol_violations},
+                     {"tasks_hosted", s.tasks_hosted},
+                     {"values_refused", s.values_refused},
+                     {"policies_synthesized", library.synthesized()},
                      {"rejected_tasks", s.rejected_tasks},
                      {"digest_mismatches", rt->digestMismatches()},
                      {"transport", countersJson(transport->stats().total())},

@@ -88,6 +88,7 @@ void readRuntime(const ParamLoader& p, PlannerNodeParams& q) {
   readSeconds(p, "join_timeout", rt.join_timeout, 0.0, 86400.0);
   read(p, "rejoin_on_exclusion", rt.rejoin_on_exclusion);
   read(p, "external_tasks", rt.external_tasks);
+  read(p, "value_hosting", rt.value_hosting);
   readSeconds(p, "task_wait", rt.external_start_wait, 0.0, 3600.0);
   readSeconds(p, "task_settle", rt.task_settle, 0.0, 60.0);
   read(p, "die_at_step", rt.die_at_step);

@@ -20,10 +20,11 @@
 namespace dtpp {
 
 /// The team configuration fingerprint planner_node stamps on every LCM message: robots agree only
-/// with robots running the same scenario file (its text), seed and planner settings.
+/// with robots running the same scenario file (its text), seed and planner settings (a team
+/// with value hosting cannot run with planners without it: they would wait for values).
 std::int64_t plannerFingerprint(const std::string& scenario_text, std::uint64_t seed,
                                 const std::string& allocator, bool local_resolution,
-                                bool external_tasks);
+                                bool external_tasks, bool value_hosting = true);
 
 /// The namespace under which planner `robot` publishes a task-layer marker namespace `ns`
 /// (e.g. "goals" -> "goals/robot_2"): every planner shows the team's tasks, each in its own
