@@ -19,7 +19,9 @@
 //
 //   bench_scaling [--reps 3] [--steps 40] [--reference-up-to 4096] [--json FILE] [--loop-only]
 //                 [--team-only] [--team-steps 8] [--team-tasks 2] [--team-robots 2,5,10,20,50]
-//                 [--team-maps 10,16,32,64,warehouse] [--no-team]
+//                 [--team-maps 10,16,32,64,warehouse] [--no-team] [--team-hosting both]
+//     --team-hosting both runs every team with value hosting ("hosted": each task's host alone
+//     synthesizes it) and without ("all": every robot synthesizes every task), side by side.
 
 #include <time.h>
 
@@ -259,7 +261,8 @@ struct RobotSteps {  // one robot's per-step figures
   std::string error;
 };
 
-int g_resend_ms = 20;  // RuntimeOptions::resend_period of the team (--team-resend-ms)
+int g_resend_ms = 20;         // RuntimeOptions::resend_period of the team (--team-resend-ms)
+bool g_value_hosting = true;  // RuntimeOptions::value_hosting of the case being run
 
 void runRobot(const Scenario& s, const ScenarioModels& m, KinematicWorld& world,
               const std::shared_ptr<MemoryBus>& bus, AgentId id, int steps, RobotSteps& out) {
@@ -284,6 +287,7 @@ void runRobot(const Scenario& s, const ScenarioModels& m, KinematicWorld& world,
     r.startup_timeout = std::chrono::milliseconds(900000);
     r.start = StartMode::kFresh;
     r.resend_period = std::chrono::milliseconds(g_resend_ms);
+    r.value_hosting = g_value_hosting;
     PlannerRuntime planner(s, m.planning, m.execution, library, id, transport, link, o, r);
     TransportStats last = transport.stats();
     double cpu = threadCpu();
@@ -361,6 +365,7 @@ nlohmann::json summarizeTeam(const std::string& label, const std::vector<RobotSt
                       {"received_bytes_per_robot_step", meanOf(rx)}};
   j["team_bytes_per_step"] = n * meanOf(bytes);
   j["resend_period_ms"] = g_resend_ms;
+  j["value_hosting"] = g_value_hosting;
   nlohmann::json per = nlohmann::json::object();  // per channel, per robot-step
   for (TeamChannel c : kAllTeamChannels) {
     double b = 0, k = 0;
@@ -408,8 +413,9 @@ std::vector<std::string> splitList(const std::string& s) {
 
 // The team cases: every map of `maps` ("10".."64" random n x n, "warehouse") with every robot
 // count of `robots` that leaves at least 4 free cells per robot.
+// `hosting`: "on", "off" or "both" (value hosting on, then off, side by side in one run).
 nlohmann::json teamCases(const Scenario& wh, const std::string& maps, const std::string& robots,
-                         int tasks, int steps) {
+                         int tasks, int steps, const std::string& hosting) {
   nlohmann::json out = nlohmann::json::array();
   std::printf(
       "\n## Decentralized team against fleet size (PlannerRuntime threads, MemoryTransport, %d "
@@ -430,7 +436,12 @@ nlohmann::json teamCases(const Scenario& wh, const std::string& maps, const std:
     for (const std::string& r : splitList(robots)) {
       const int nr = std::stoi(r);
       if (nr * 4 > free) continue;
-      out.push_back(teamCase(label, teamScenario(wh, w, nr, tasks, h_min, h_max, 7 + nr), steps));
+      const Scenario s = teamScenario(wh, w, nr, tasks, h_min, h_max, 7 + nr);
+      for (bool on : {true, false}) {
+        if (hosting != "both" && (hosting == "on") != on) continue;
+        g_value_hosting = on;
+        out.push_back(teamCase(label + (on ? " hosted" : " all"), s, steps));
+      }
     }
   }
   return out;
@@ -457,6 +468,9 @@ int main(int argc, char** argv) {
   app.add_option("--team-robots", team_robots, "team sizes, comma-separated");
   app.add_option("--team-maps", team_maps, "maps: side of a random map or 'warehouse'");
   app.add_option("--team-resend-ms", g_resend_ms, "the team's resend period (default 20 ms)");
+  std::string team_hosting = "both";
+  app.add_option("--team-hosting", team_hosting, "value hosting: on, off or both (default)")
+      ->check(CLI::IsMember({"on", "off", "both"}));
   CLI11_PARSE(app, argc, argv);
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   nlohmann::json out = {{"synthesis", nlohmann::json::array()},
@@ -490,7 +504,8 @@ int main(int argc, char** argv) {
         steps);
   for (int r : {2, 5, 10, 20, 50})
     if (!team_only) out["loop"].push_back(loopCase(wh, r, steps));
-  if (!no_team) out["team"] = teamCases(wh, team_maps, team_robots, team_tasks, team_steps);
+  if (!no_team)
+    out["team"] = teamCases(wh, team_maps, team_robots, team_tasks, team_steps, team_hosting);
   if (!json_path.empty()) std::ofstream(json_path) << out.dump(1) << "\n";
   return 0;
 }

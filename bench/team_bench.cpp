@@ -31,6 +31,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -436,8 +437,9 @@ struct TeamSetup {
   int steps = 0;
   std::uint64_t seed = 1;
   int child_timeout_s = 1800;
-  bool auth = false;       // sign and check every message with a team key (issue 13)
-  int prefetch_steps = 0;  // > 0: policies synthesized ahead on a worker thread (issue 16)
+  bool auth = false;          // sign and check every message with a team key (issue 13)
+  int prefetch_steps = 0;     // > 0: policies synthesized ahead on a worker thread (issue 16)
+  bool value_hosting = true;  // RuntimeOptions::value_hosting (issue 16 item 4)
 };
 
 [[noreturn]] void robotChild(const Models& m, const TeamSetup& setup, AgentId id, int fd) {
@@ -460,6 +462,7 @@ struct TeamSetup {
     // Synthesis of a new policy by 8 processes on 2 loaded cores can take a while; peers wait
     // for the slowest one at the first max-sum round.
     runtime.member_timeout = milliseconds(120000);
+    runtime.value_hosting = setup.value_hosting;
     PlannerRuntime planner(m.scenario, m.planning, m.execution, library, id, transport, link,
                            options, runtime);
     // "synthesized": policies that entered in the step (made in it, or taken from the worker).
@@ -910,6 +913,63 @@ int comparePrefetch(const std::map<int, std::unique_ptr<Models>>& models,
   return ok ? 0 : 1;
 }
 
+// Issue 16 item 4: the same team with value hosting (each task's host alone synthesizes it) and
+// without (every robot synthesizes every task), alternately: per robot-step process CPU, policies
+// synthesized per robot, payload bytes per robot-step and per team step.
+int compareHosting(const std::map<int, std::unique_ptr<Models>>& models,
+                   const std::vector<int>& sizes, const std::string& url, int steps,
+                   std::uint64_t seed, int rounds) {
+  std::printf("\n## Value hosting on / off (--value-hosting compare, %d rounds each)\n\n", rounds);
+  std::printf(
+      "| robots | hosting | CPU ms / robot-step median | mean | policies / robot | bytes / "
+      "robot-step | team bytes / step | step wall ms median | offline diffs |\n"
+      "|---|---|---|---|---|---|---|---|---|\n");
+  bool ok = true;
+  for (const int n : sizes) {
+    std::map<bool, std::vector<double>> cpu, wall;
+    std::map<bool, double> policies, bytes, robot_steps, team_steps;
+    std::map<bool, int> diffs;
+    for (int r = 0; r < 2 * rounds; ++r) {
+      TeamSetup setup;
+      setup.url = url;
+      setup.team = 500 + n;
+      setup.steps = steps;
+      setup.seed = seed;
+      setup.value_hosting = r % 2 == 0;
+      const bool on = setup.value_hosting;
+      const TeamResult team = runTeam(*models.at(n), setup);
+      if (!team.error.empty()) {
+        std::fprintf(stderr, "bench_team: %d robots: %s\n", n, team.error.c_str());
+        return 1;
+      }
+      diffs[on] += compareWithOffline(*models.at(n), setup, team.records);
+      std::set<Time> ts;
+      for (const Wire& w : team.records) {
+        if (w.t > 0) cpu[on].push_back(w.cpu_seconds);  // step 0: start-up
+        wall[on].push_back(w.step_seconds);
+        policies[on] += w.synthesized;
+        bytes[on] += static_cast<double>(w.all_bytes);
+        robot_steps[on] += 1;
+        ts.insert(w.t);
+      }
+      team_steps[on] += static_cast<double>(ts.size());
+    }
+    for (const bool on : {true, false}) {
+      const Summary c = summarize(cpu[on]), w = summarize(wall[on]);
+      double mean = 0;
+      for (double x : cpu[on]) mean += x;
+      mean /= std::max<size_t>(1, cpu[on].size());
+      std::printf("| %d | %s | %.1f | %.1f | %.2f | %.0f | %.0f | %.1f | %d |\n", n,
+                  on ? "on" : "off", 1e3 * c.median, 1e3 * mean, policies[on] / (rounds * n),
+                  bytes[on] / std::max(1.0, robot_steps[on]),
+                  bytes[on] / std::max(1.0, team_steps[on]), 1e3 * w.median, diffs[on]);
+      ok = ok && diffs[on] == 0;
+    }
+    std::fflush(stdout);
+  }
+  return ok ? 0 : 1;
+}
+
 int main(int argc, char** argv) {
   CLI::App app{
       "dtpp decentralized team benchmark: planning-step wall time of 2, 4, 8 robot processes "
@@ -948,6 +1008,11 @@ int main(int argc, char** argv) {
                  "robots synthesize the tasks of the next N steps on a worker thread (0: in "
                  "the step)")
       ->check(CLI::Range(0, 100000));
+  std::string value_hosting = "on";
+  app.add_option("--value-hosting", value_hosting,
+                 "on (default), off, or compare: per team size, teams with and without value "
+                 "hosting alternately (--auth-rounds each)")
+      ->check(CLI::IsMember({"on", "off", "compare"}));
   bool prefetch_compare = false;
   app.add_flag("--prefetch-compare", prefetch_compare,
                "per team size, teams with --prefetch-steps 0 and N alternately (--auth-rounds "
@@ -1007,6 +1072,8 @@ int main(int argc, char** argv) {
 
   bool all_ok = true;
   if (auth == "compare") return compareAuth(all_models, team_sizes, url, steps, seed, auth_rounds);
+  if (value_hosting == "compare")
+    return compareHosting(all_models, team_sizes, url, steps, seed, auth_rounds);
   if (prefetch_compare)
     return comparePrefetch(all_models, team_sizes, url, steps, seed, auth_rounds,
                            std::max(1, prefetch_steps));
@@ -1019,6 +1086,7 @@ int main(int argc, char** argv) {
     setup.seed = seed;
     setup.auth = auth == "on";
     setup.prefetch_steps = prefetch_steps;
+    setup.value_hosting = value_hosting != "off";
     PingSetup ping;
     ping.url = ping_url;
     ping.team = 200 + n;
