@@ -73,16 +73,25 @@ const ReadyMessage* MessageStore::ready(Time t, AgentId sender) const {
   return it == readys_.end() ? nullptr : &it->second;
 }
 
-void MessageStore::send(TeamChannel channel, Time t, int round, std::function<void()> publish) {
+void MessageStore::send(TeamChannel channel, Time t, int round, std::function<void()> publish,
+                        bool as_latest) {
   publish();
-  history_[{static_cast<int>(channel), t, round}] = publish;
-  latest_ = std::move(publish);
+  const std::tuple<int, Time, int> key{static_cast<int>(channel), t, round};
+  history_[key] = publish;
+  answered_.erase(key);
+  if (as_latest) latest_ = std::move(publish);
 }
 
-void MessageStore::resend(const ResendRequest& r) const {
+void MessageStore::resend(const ResendRequest& r) {
   if (r.target != self_) return;
-  auto it = history_.find({static_cast<int>(r.channel), r.step, r.round});
-  if (it != history_.end()) it->second();
+  const std::tuple<int, Time, int> key{static_cast<int>(r.channel), r.step, r.round};
+  auto it = history_.find(key);
+  if (it == history_.end()) return;
+  const auto now = clock_.now();
+  auto last = answered_.find(key);
+  if (last != answered_.end() && now - last->second < resend_period_) return;
+  answered_[key] = now;
+  it->second();
 }
 
 void MessageStore::request(TeamChannel channel, AgentId target, Time t, int round) {
@@ -97,6 +106,7 @@ void MessageStore::purge(Time t, AgentId sender) {
 
 void MessageStore::forget(Time before) {
   eraseIf(history_, [&](const auto& k) { return std::get<1>(k) < before; });
+  eraseIf(answered_, [&](const auto& k) { return std::get<1>(k) < before; });
   auto old = [before](const auto& k) { return std::get<0>(k) < before; };
   eraseIf(barriers_, old);
   eraseIf(batches_, old);
@@ -121,6 +131,7 @@ void MessageStore::clear() {
   readys_.clear();
   values_.clear();
   history_.clear();
+  answered_.clear();
   latest_ = nullptr;
 }
 

@@ -43,7 +43,8 @@ std::optional<StepInterrupt> PlannerRuntime::Impl::valuesRound(Time t, const std
       st.tasks_hosted = static_cast<int>(hosted.size());
     }
     store.put(m);
-    store.send(TeamChannel::kValues, t, id, [this, m] { wire.publish(m); });
+    store.send(
+        TeamChannel::kValues, t, id, [this, m] { wire.publish(m); }, false);
   }
   auto check = [&]() -> std::optional<StepInterrupt> {
     if (auto stop = membership.checkRestart(t, v, true)) return stop;

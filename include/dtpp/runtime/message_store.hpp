@@ -37,10 +37,14 @@ class MessageStore {
   const TaskValuesMessage* values(Time t, TaskId task, AgentId host) const;
 
   // ---- sent
-  /// Publishes now, remembers `publish` for re-sends of (channel, t, round) and as the latest.
-  void send(TeamChannel channel, Time t, int round, std::function<void()> publish);
-  /// A peer asked for one of our messages: re-publish it if we still have it.
-  void resend(const ResendRequest& r) const;
+  /// Publishes now, remembers `publish` for re-sends of (channel, t, round) and, with
+  /// `as_latest`, as the latest (re-published every resend period while we wait; large messages
+  /// such as value tables go out on request only).
+  void send(TeamChannel channel, Time t, int round, std::function<void()> publish,
+            bool as_latest = true);
+  /// A peer asked for one of our messages: re-publish it if we still have it, at most once per
+  /// resend period (requests that queued up while we computed get one answer).
+  void resend(const ResendRequest& r);
   void request(TeamChannel channel, AgentId target, Time t, int round);
 
   // ---- cleaning
@@ -96,6 +100,7 @@ class MessageStore {
   std::map<std::pair<Time, AgentId>, ReadyMessage> readys_;
   std::map<std::tuple<Time, TaskId, AgentId>, TaskValuesMessage> values_;
   std::map<std::tuple<int, Time, int>, std::function<void()>> history_;
+  std::map<std::tuple<int, Time, int>, RuntimeClock::TimePoint> answered_;
   std::function<void()> latest_;
   std::function<void()> on_resend_, on_heartbeat_, before_poll_;
   RuntimeClock::TimePoint next_resend_, next_heartbeat_;
