@@ -117,6 +117,10 @@ void tamper(dtpp_lcm::state_transfer_t& m) {
 void tamper(dtpp_lcm::ack_t& m) {
   m.step += 1;  // e.g. a ready of the next step: would let the others commit early
 }
+void tamper(dtpp_lcm::task_values_t& m) {
+  for (auto& r : m.reach) r = 1.0 - r;  // a sniffed table, still in range: would steer allocation
+  for (auto& v : m.value) v *= 2.0;
+}
 
 struct Attack {
   dtpp::TransportConfig cfg;
