@@ -108,5 +108,24 @@ TEST(ValueTablePolicy, HostedTablesGiveTheClosedLoopsPlansOnTheDenseScenario) {
   RecordProperty("table_points", std::to_string(points));
 }
 
+TEST(ValueTablePolicy, HostedTablesGiveTheClosedLoopsPlansOnTheWarehouse) {
+  // 50 robots in the 161x63 warehouse, 20 live tasks: aisles crowd, components of several
+  // robots, tasks of horizon 40..80 (the terminal points at tf - t - 3 steps to go).
+  int local_calls = 0;
+  long points = 0;
+  expectTablesReproduceThePlans("warehouse_50_robots.yaml", 16, 30, 1, &local_calls, &points);
+  EXPECT_GT(local_calls, 5);
+  RecordProperty("local_resolution_calls", std::to_string(local_calls));
+  RecordProperty("table_points", std::to_string(points));
+}
+
+TEST(ValueTablePolicy, HostedTablesGiveTheClosedLoopsPlansWithUncertainGoals) {
+  int local_calls = 0;
+  long points = 0;
+  for (std::uint64_t seed : {1, 2})
+    expectTablesReproduceThePlans("uncertain_goals.yaml", 0, 30, seed, &local_calls, &points);
+  RecordProperty("local_resolution_calls", std::to_string(local_calls));
+}
+
 }  // namespace
 }  // namespace dtpp
