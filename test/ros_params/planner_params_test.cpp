@@ -25,6 +25,8 @@ TEST(PlannerNodeParams, RuntimeDefaultsAreRuntimeOptions) {
   EXPECT_EQ(node.start, core.start);
   EXPECT_EQ(node.rejoin_on_exclusion, core.rejoin_on_exclusion);
   EXPECT_EQ(node.startup_timeout, core.startup_timeout);
+  EXPECT_EQ(node.value_hosting, core.value_hosting);
+  EXPECT_TRUE(core.value_hosting);  // issue 16 item 4: each task synthesized by its host only
   // What a planner process started by hand or respawned while its team runs needs.
   EXPECT_EQ(core.start, StartMode::kAuto);
   EXPECT_TRUE(core.rejoin_on_exclusion);
