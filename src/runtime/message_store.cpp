@@ -44,6 +44,15 @@ void MessageStore::put(const ReadyMessage& m) {
   readys_[{m.step, m.sender}] = m;
 }
 
+void MessageStore::put(const TaskValuesMessage& m) {
+  values_[{m.step, m.task, m.host}] = m;
+}
+
+const TaskValuesMessage* MessageStore::values(Time t, TaskId task, AgentId host) const {
+  auto it = values_.find({t, task, host});
+  return it == values_.end() ? nullptr : &it->second;
+}
+
 const BarrierMessage* MessageStore::barrier(Time t, AgentId sender) const {
   auto it = barriers_.find({t, sender});
   return it == barriers_.end() ? nullptr : &it->second;
@@ -64,16 +73,25 @@ const ReadyMessage* MessageStore::ready(Time t, AgentId sender) const {
   return it == readys_.end() ? nullptr : &it->second;
 }
 
-void MessageStore::send(TeamChannel channel, Time t, int round, std::function<void()> publish) {
+void MessageStore::send(TeamChannel channel, Time t, int round, std::function<void()> publish,
+                        bool as_latest) {
   publish();
-  history_[{static_cast<int>(channel), t, round}] = publish;
-  latest_ = std::move(publish);
+  const std::tuple<int, Time, int> key{static_cast<int>(channel), t, round};
+  history_[key] = publish;
+  answered_.erase(key);
+  if (as_latest) latest_ = std::move(publish);
 }
 
-void MessageStore::resend(const ResendRequest& r) const {
+void MessageStore::resend(const ResendRequest& r) {
   if (r.target != self_) return;
-  auto it = history_.find({static_cast<int>(r.channel), r.step, r.round});
-  if (it != history_.end()) it->second();
+  const std::tuple<int, Time, int> key{static_cast<int>(r.channel), r.step, r.round};
+  auto it = history_.find(key);
+  if (it == history_.end()) return;
+  const auto now = clock_.now();
+  auto last = answered_.find(key);
+  if (last != answered_.end() && now - last->second < resend_period_) return;
+  answered_[key] = now;
+  it->second();
 }
 
 void MessageStore::request(TeamChannel channel, AgentId target, Time t, int round) {
@@ -83,20 +101,24 @@ void MessageStore::request(TeamChannel channel, AgentId target, Time t, int roun
 void MessageStore::purge(Time t, AgentId sender) {
   eraseIf(batches_, [&](const auto& k) { return std::get<0>(k) == t && std::get<2>(k) == sender; });
   readys_.erase({t, sender});
+  eraseIf(values_, [&](const auto& k) { return std::get<0>(k) == t && std::get<2>(k) == sender; });
 }
 
 void MessageStore::forget(Time before) {
   eraseIf(history_, [&](const auto& k) { return std::get<1>(k) < before; });
+  eraseIf(answered_, [&](const auto& k) { return std::get<1>(k) < before; });
   auto old = [before](const auto& k) { return std::get<0>(k) < before; };
   eraseIf(barriers_, old);
   eraseIf(batches_, old);
   eraseIf(resolutions_, old);
   eraseIf(readys_, old);
+  eraseIf(values_, old);
 }
 
 void MessageStore::dropOwnAttempt(Time t) {
   eraseIf(batches_, [&](const auto& k) { return std::get<0>(k) == t && std::get<2>(k) == self_; });
   readys_.erase({t, self_});
+  eraseIf(values_, [&](const auto& k) { return std::get<0>(k) == t && std::get<2>(k) == self_; });
   eraseIf(history_, [&](const auto& k) {
     return std::get<1>(k) == t && std::get<0>(k) != static_cast<int>(TeamChannel::kBarrier);
   });
@@ -107,7 +129,9 @@ void MessageStore::clear() {
   batches_.clear();
   resolutions_.clear();
   readys_.clear();
+  values_.clear();
   history_.clear();
+  answered_.clear();
   latest_ = nullptr;
 }
 
