@@ -37,10 +37,7 @@ void expectExact(const Records& offline, const TeamResult& r) {
   ASSERT_EQ(r.records.size(), offline.size());
   for (const auto& [key, ref] : offline) {
     const auto& got = r.records.at(key);
-    EXPECT_EQ(got.cell, ref.cell) << "t=" << key.first << " robot " << key.second;
-    EXPECT_EQ(got.commitment, ref.commitment) << "t=" << key.first << " robot " << key.second;
-    EXPECT_EQ(got.action, ref.action) << "t=" << key.first << " robot " << key.second;
-    EXPECT_EQ(got.expected_pure_reward, ref.expected_pure_reward) << "t=" << key.first;
+    expectSameDecision(key, got, ref);
     EXPECT_TRUE(got.digests_agree) << "t=" << key.first << " robot " << key.second;
   }
 }

@@ -41,11 +41,7 @@ void expectExactPrefix(const Records& offline, const TeamResult& r, Time until) 
     if (key.first >= until) continue;
     auto got = r.records.find(key);
     ASSERT_NE(got, r.records.end()) << "t=" << key.first << " robot " << key.second;
-    EXPECT_EQ(got->second.cell, ref.cell) << "t=" << key.first << " robot " << key.second;
-    EXPECT_EQ(got->second.commitment, ref.commitment)
-        << "t=" << key.first << " robot " << key.second;
-    EXPECT_EQ(got->second.action, ref.action) << "t=" << key.first << " robot " << key.second;
-    EXPECT_EQ(got->second.expected_pure_reward, ref.expected_pure_reward) << "t=" << key.first;
+    expectSameDecision(key, got->second, ref);
   }
 }
 

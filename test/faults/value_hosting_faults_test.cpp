@@ -19,10 +19,7 @@ void expectSameDecisions(const TeamResult& ref, const TeamResult& got) {
     auto it = got.records.find(key);
     ASSERT_NE(it, got.records.end()) << "t=" << key.first << " robot " << key.second;
     const RuntimeStepRecord& g = it->second;
-    EXPECT_EQ(g.cell, r.cell) << "t=" << key.first << " robot " << key.second;
-    EXPECT_EQ(g.commitment, r.commitment) << "t=" << key.first << " robot " << key.second;
-    EXPECT_EQ(g.action, r.action) << "t=" << key.first << " robot " << key.second;
-    EXPECT_EQ(g.expected_pure_reward, r.expected_pure_reward) << "t=" << key.first;
+    expectSameDecision(key, g, r);
     EXPECT_TRUE(g.digests_agree) << "t=" << key.first << " robot " << key.second;
   }
   EXPECT_EQ(ref.cells, got.cells);

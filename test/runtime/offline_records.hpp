@@ -3,6 +3,8 @@
 // the offline reference (dtpp_run's ClosedLoop) as one RuntimeStepRecord per step and robot, the
 // form the in-process teams record their decisions in.
 
+#include <gtest/gtest.h>
+
 #include <cstdint>
 #include <map>
 #include <string>
@@ -23,6 +25,16 @@ struct Models : ScenarioModels {
 
 /// Decisions keyed by (step, robot).
 using Records = std::map<std::pair<Time, AgentId>, RuntimeStepRecord>;
+
+/// Adds a gtest failure for every decision of `got` (cell, commitment, action, expected pure
+/// reward, compared exactly) that differs from `ref`'s at `key` = (step, robot).
+inline void expectSameDecision(const std::pair<Time, AgentId>& key, const RuntimeStepRecord& got,
+                               const RuntimeStepRecord& ref) {
+  EXPECT_EQ(got.cell, ref.cell) << "t=" << key.first << " robot " << key.second;
+  EXPECT_EQ(got.commitment, ref.commitment) << "t=" << key.first << " robot " << key.second;
+  EXPECT_EQ(got.action, ref.action) << "t=" << key.first << " robot " << key.second;
+  EXPECT_EQ(got.expected_pure_reward, ref.expected_pure_reward) << "t=" << key.first;
+}
 
 /// The offline reference (dtpp_run's loop) as records.
 inline Records runOffline(const Models& m, std::uint64_t seed, int steps) {

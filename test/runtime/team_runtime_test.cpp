@@ -73,11 +73,7 @@ Records runDecentralized(const Models& m, std::uint64_t seed, int steps, double 
 void expectSame(const Records& offline, const Records& team) {
   ASSERT_EQ(offline.size(), team.size());
   for (const auto& [key, ref] : offline) {
-    const auto& got = team.at(key);
-    EXPECT_EQ(got.cell, ref.cell) << "t=" << key.first << " robot " << key.second;
-    EXPECT_EQ(got.commitment, ref.commitment) << "t=" << key.first << " robot " << key.second;
-    EXPECT_EQ(got.action, ref.action) << "t=" << key.first << " robot " << key.second;
-    EXPECT_EQ(got.expected_pure_reward, ref.expected_pure_reward) << "t=" << key.first;
+    expectSameDecision(key, team.at(key), ref);
   }
 }
 
