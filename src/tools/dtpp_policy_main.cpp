@@ -21,7 +21,7 @@ struct Row {
   double cost;
 };
 
-std::vector<Row> evaluate(const dtpp::Scenario& sc, int only_task) {
+std::vector<Row> evaluate(const dtpp::Scenario& sc, int only_task, std::uint64_t max_bytes) {
   const dtpp::Momdp m = dtpp::buildGridMomdp(sc.world, sc.model);
   const dtpp::Belief prior = dtpp::priorBelief(sc.world);
   std::vector<Row> rows;
@@ -30,8 +30,14 @@ std::vector<Row> evaluate(const dtpp::Scenario& sc, int only_task) {
     std::vector<dtpp::StateId> starts;
     for (const auto& a : sc.agents)
       if (task.isCandidate(a.id)) starts.push_back(sc.world.stateOf(a.start));
-    const auto policy = dtpp::synthesizeTaskPolicy(m, sc.world, task, prior, starts,
-                                                   dtpp::synthesisOptions(sc.planner));
+    dtpp::SynthesisOptions options = dtpp::synthesisOptions(sc.planner);
+    options.max_policy_bytes = max_bytes;
+    dtpp::TaskPolicyPtr policy;
+    try {
+      policy = dtpp::synthesizeTaskPolicy(m, sc.world, task, prior, starts, options);
+    } catch (const dtpp::SynthesisBudgetExceeded& e) {
+      throw dtpp::budgetExceededError(sc, e, "--max-memory");
+    }
     for (const auto& a : sc.agents) {
       if (!task.isCandidate(a.id)) continue;
       const auto v = policy->evaluate(task.horizon(), sc.world.stateOf(a.start), prior);
@@ -64,7 +70,7 @@ int main(int argc, char** argv) {
       throw dtpp::InputError(scenario_path, "--task", std::to_string(task_id),
                              "the scenario has no task with this id");
     dtpp::checkSynthesisBudget(sc, max_memory_mib << 20, "--max-memory");
-    const std::vector<Row> rows = evaluate(sc, task_id);
+    const std::vector<Row> rows = evaluate(sc, task_id, max_memory_mib << 20);
     if (json) {
       nlohmann::json out = {{"values", nlohmann::json::array()}};
       for (const Row& r : rows)

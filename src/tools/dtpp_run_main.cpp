@@ -119,7 +119,9 @@ int main(int argc, char** argv) {
     const dtpp::Scenario sc = dtpp::loadScenario(scenario_path);
     dtpp::checkSynthesisBudget(sc, max_memory_mib << 20, "--max-memory");
     const dtpp::ScenarioModels models(sc);
-    dtpp::PolicyLibrary library(models.planning, sc.world, dtpp::synthesisOptions(sc.planner));
+    dtpp::SynthesisOptions synthesis = dtpp::synthesisOptions(sc.planner);
+    synthesis.max_policy_bytes = max_memory_mib << 20;  // the estimate is a lower bound
+    dtpp::PolicyLibrary library(models.planning, sc.world, synthesis);
     if (prefetch_steps > 0) library.startWorker(prefetch_steps);
     dtpp::ClosedLoopOptions options;
     options.seed = seed;
@@ -134,12 +136,17 @@ int main(int argc, char** argv) {
     dtpp::ProgressMeter progress(total, std::chrono::milliseconds(quiet ? 0 : 5000),
                                  dtpp::ProgressMeter::Clock::now());
     StepTiming timing;
-    const dtpp::EpisodeSummary summary = loop.run(total, [&](const dtpp::TraceStep& r) {
-      timing.record(library.newPolicies());
-      if (trace) trace << dtpp::traceStepToJson(r).dump() << "\n";
-      if (auto line = progress.update(r.t, dtpp::ProgressMeter::Clock::now()))
-        std::cerr << "dtpp_run: " << *line << std::endl;
-    });
+    dtpp::EpisodeSummary summary;
+    try {
+      summary = loop.run(total, [&](const dtpp::TraceStep& r) {
+        timing.record(library.newPolicies());
+        if (trace) trace << dtpp::traceStepToJson(r).dump() << "\n";
+        if (auto line = progress.update(r.t, dtpp::ProgressMeter::Clock::now()))
+          std::cerr << "dtpp_run: " << *line << std::endl;
+      });
+    } catch (const dtpp::SynthesisBudgetExceeded& e) {
+      throw dtpp::budgetExceededError(sc, e, "--max-memory");
+    }
     nlohmann::json js = dtpp::summaryToJson(summary);
     js["policy_library"] = {{"synthesized", library.synthesized()},
                             {"evicted", library.evicted()},

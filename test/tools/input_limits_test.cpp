@@ -78,15 +78,17 @@ TEST(SynthesisEstimate, MatchesItsClosedForm) {
   EXPECT_EQ(mdp.envs, 1);
   EXPECT_EQ(mdp.horizon, 20);
   EXPECT_EQ(mdp.bytes, 10u * 5 * 128 + 20u * 10 * 24);
-  // MOMDP with N_u = 3 (E = 8), 64 belief points: S*A*2*E^2*8 + S*E^2*16 + S*A*E*128 + H*S*P*E*16.
+  // MOMDP with N_u = 3 (E = 8), 64 belief points: S*E^2*16 + S*A*E*128 + S*A*E*32 +
+  // min(S*A, E)*E^2*8 + P*E*8 + H*S*(2*E*8 + 160) (one alpha pair per (h, s)).
   const SynthesisEstimate pomdp = estimateSynthesis(corridor(10, 3, 20));
   EXPECT_EQ(pomdp.envs, 8);
   const std::uint64_t s = 10, e = 8, h = 20, p = 64;
-  EXPECT_EQ(pomdp.bytes,
-            s * 5 * 2 * e * e * 8 + s * e * e * 16 + s * 5 * e * 128 + h * s * p * e * 16);
-  // Twelve uncertain cells: tens of GiB, refused by the default budget, naming the option.
+  EXPECT_EQ(pomdp.bytes, s * e * e * 16 + s * 5 * e * 128 + s * 5 * e * 32 + e * e * e * 8 +
+                             p * e * 8 + h * s * (2 * e * 8 + 160));
+  // Twelve uncertain cells: over 10 GiB (the E x E observation lists and T_e), refused by the
+  // default budget, naming the option.
   const Scenario twelve = corridor(14, 12, 10);
-  EXPECT_GT(estimateSynthesis(twelve).bytes, std::uint64_t{16} << 30);
+  EXPECT_GT(estimateSynthesis(twelve).bytes, std::uint64_t{10} << 30);
   try {
     checkSynthesisBudget(twelve, std::uint64_t{4096} << 20, "--max-memory");
     FAIL();
@@ -95,6 +97,18 @@ TEST(SynthesisEstimate, MatchesItsClosedForm) {
     EXPECT_NE(std::string(ex.what()).find("--max-memory"), std::string::npos);
   }
   EXPECT_NO_THROW(checkSynthesisBudget(corridor(10, 3, 20), std::uint64_t{4096} << 20, "x"));
+}
+
+TEST(SynthesisEstimate, ABudgetStopBecomesAnInputErrorNamingTheOption) {
+  const Scenario sc = corridor(10, 3, 20);
+  const InputError e =
+      budgetExceededError(sc, SynthesisBudgetExceeded(5u << 20, 4u << 20, 7, 20), "--max-memory");
+  EXPECT_EQ(e.file(), "corridor");
+  EXPECT_EQ(e.field(), "(synthesis)");
+  EXPECT_EQ(e.value(), "more than 4 MiB");
+  const std::string what = e.what();
+  EXPECT_NE(what.find("5 MiB after 7 of 20 steps"), std::string::npos) << what;
+  EXPECT_NE(what.find("--max-memory"), std::string::npos) << what;
 }
 
 }  // namespace

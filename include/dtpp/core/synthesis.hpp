@@ -4,6 +4,9 @@
 // expected cost). MDPs (|E| = 1) are solved exactly by backward DP over (t, s); MOMDPs by
 // point-based value iteration with pairs of alpha vectors (alpha_G, alpha_J).
 
+#include <cstdint>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "dtpp/core/belief.hpp"
@@ -44,6 +47,27 @@ struct SynthesisOptions {
   SecondaryObjective secondary = SecondaryObjective::kMoves;
   /// Cost of one step before arrival under SecondaryObjective::kTime (>= 0).
   double time_cost = 1.0;
+  /// PBVI: the most bytes the policy's alpha vectors may hold (0: no limit). Synthesis throws
+  /// SynthesisBudgetExceeded after the first step at which they hold more, so a task that needs
+  /// far more than its estimate (synthesis_budget.hpp) stops early instead of exhausting memory.
+  std::uint64_t max_policy_bytes = 0;
+};
+
+/// Thrown by the PBVI solvers when a policy outgrows SynthesisOptions::max_policy_bytes.
+class SynthesisBudgetExceeded : public std::runtime_error {
+ public:
+  SynthesisBudgetExceeded(std::uint64_t bytes, std::uint64_t budget, int steps_done, int horizon)
+      : std::runtime_error("the policy holds " + std::to_string(bytes >> 20) + " MiB after " +
+                           std::to_string(steps_done) + " of " + std::to_string(horizon) +
+                           " steps, more than the budget of " + std::to_string(budget >> 20) +
+                           " MiB"),
+        bytes_(bytes),
+        budget_(budget) {}
+  std::uint64_t bytes() const { return bytes_; }
+  std::uint64_t budget() const { return budget_; }
+
+ private:
+  std::uint64_t bytes_, budget_;
 };
 
 /// Goal set G as (state, environment) pairs: a fixed goal cell is in G in every environment, an

@@ -8,7 +8,9 @@
 #include <cstdint>
 #include <string>
 
+#include "dtpp/core/error.hpp"
 #include "dtpp/core/scenario.hpp"
+#include "dtpp/core/synthesis.hpp"
 
 namespace dtpp {
 
@@ -19,14 +21,20 @@ struct SynthesisEstimate {
   int horizon = 0;          ///< the longest task horizon tf - t0 (or the generator's maximum)
 };
 
-/// Dominant terms: the PBVI model cache (T_e and O as dense E x E matrices per state and
-/// action), the MOMDP's outcome lists, and the alpha vectors (E values per belief point, state and
-/// step); for N_u = 0 the DP's per-step values. An upper estimate, not a measurement.
+/// Dominant terms: the MOMDP's outcome lists, the factored solver's model (pooled T_e, branches),
+/// the belief points and the alpha vectors at one pair per (h, s); for N_u = 0 the DP's per-step
+/// values. The least a synthesis needs: a policy whose states need many pairs is stopped while it
+/// runs (SynthesisOptions::max_policy_bytes, set by the tools to the same budget).
 SynthesisEstimate estimateSynthesis(const Scenario& scenario);
 
 /// Throws InputError(scenario file, "(synthesis)", "N MiB", ...) when estimateSynthesis exceeds
 /// `max_bytes`; the message names `option`, the flag that raises the budget.
 void checkSynthesisBudget(const Scenario& scenario, std::uint64_t max_bytes,
                           const std::string& option);
+
+/// The InputError a tool reports when a synthesis stopped at the budget (scenario file,
+/// "(synthesis)", the bytes held, the option that raises the budget).
+InputError budgetExceededError(const Scenario& scenario, const SynthesisBudgetExceeded& e,
+                               const std::string& option);
 
 }  // namespace dtpp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <exception>
 #include <stdexcept>
 
 #include "dtpp/core/task_synthesis.hpp"
@@ -155,10 +156,20 @@ void PolicyLibrary::workerLoop() {
     jobs_.pop_front();
     lock.unlock();
     const auto t0 = std::chrono::steady_clock::now();
-    TaskPolicyPtr p = synthesize(job.key, job.horizon);
+    TaskPolicyPtr p;
+    std::exception_ptr error;  // e.g. SynthesisBudgetExceeded: rethrown by policy() on the step
+    try {
+      p = synthesize(job.key, job.horizon);
+    } catch (...) {
+      error = std::current_exception();
+    }
     const double seconds = secondsSince(t0);
     lock.lock();
     worker_seconds_ += seconds;
+    if (error) {
+      job.result.set_exception(error);
+      continue;
+    }
     ++synthesized_;
     job.result.set_value(p);  // policy() stores it when the task claims it
   }

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <atomic>
 #include <memory>
 #include <stdexcept>
 #include <vector>
@@ -32,8 +33,10 @@ struct AlphaSet {
 
 /// Best pair for the score vectors of one belief (or unnormalized weight); tolerances already
 /// scaled by the weight's mass.
-inline int selectPair(const AlphaSet& set, const Eigen::VectorXd& reach_scores,
-                      const Eigen::VectorXd& value_scores, double tol, double value_tol) {
+/// (Any vector-like type: a row of a score matrix is read in place, without a copy.)
+template <typename ReachScores, typename ValueScores>
+int selectPair(const AlphaSet& set, const ReachScores& reach_scores,
+               const ValueScores& value_scores, double tol, double value_tol) {
   return lexicographicArgmax(
       set.size(), tol, value_tol, [&](int k) { return reach_scores[k]; },
       [&](int k) { return value_scores[k]; });
@@ -117,6 +120,8 @@ class AlphaVectorPolicy : public TaskPolicy {
   /// Stores the set of (h, s). Sets repeated over many (h, s) (goal states, G out of reach) are
   /// shared: a policy holds (tf + 1) x |S| entries, hundreds of MB on a warehouse map.
   void put(int h, StateId s, AlphaSet set) {
+    const size_t doubles = static_cast<size_t>(set.reach.size() + set.value.size());
+    bytes_ += doubles * sizeof(double) + set.action.size() * sizeof(ActionId) + kSetOverhead;
     sets_[static_cast<size_t>(h) * num_states_ + s] =
         std::make_shared<const AlphaSet>(std::move(set));
   }
@@ -124,12 +129,26 @@ class AlphaVectorPolicy : public TaskPolicy {
     sets_[static_cast<size_t>(h) * num_states_ + s] = std::move(set);
   }
   const GoalSet& goal() const { return goal_; }
+  /// Bytes held: the (h, s) table and every set stored with put() (shared sets counted once).
+  /// Exact up to the allocator's rounding; thread-safe, so that put() may run on many threads.
+  std::uint64_t bytes() const { return bytes_ + sets_.size() * sizeof(sets_[0]); }
 
  private:
+  /// The set object, its shared_ptr control block and the three heap blocks' headers.
+  static constexpr size_t kSetOverhead = sizeof(AlphaSet) + 16 + 3 * 16;
+  std::atomic<std::uint64_t> bytes_{0};
   int horizon_, num_states_;
   GoalSet goal_;
   double tol_, value_tol_;
   std::vector<std::shared_ptr<const AlphaSet>> sets_;
 };
+
+/// Throws SynthesisBudgetExceeded when `policy`, complete through step h of `horizon`, holds
+/// more than `budget` bytes (0: no limit).
+inline void checkPolicyBudget(const AlphaVectorPolicy& policy, std::uint64_t budget, int h,
+                              int horizon) {
+  if (budget > 0 && policy.bytes() > budget)
+    throw SynthesisBudgetExceeded(policy.bytes(), budget, h, horizon);
+}
 
 }  // namespace dtpp::detail

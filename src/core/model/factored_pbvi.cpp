@@ -60,6 +60,7 @@ TaskPolicyPtr factoredPbvi(const Momdp& m, const GoalSet& goal, int horizon, con
         policy->put(h, s, backup.run(*policy, h, s));
       }
     });
+    checkPolicyBudget(*policy, options.max_policy_bytes, h, horizon);
   }
   return policy;
 }

@@ -120,8 +120,9 @@ class Backup {
             k = selectPair(prev, sr.row(b).transpose(), sv.row(b).transpose(), tol_ * mass[b],
                            vtol_ * mass[b]);
           } else {  // branch impossible at b: pick the pair best on average
-            k = selectPair(prev, pr.colwise().sum().transpose(), pv.colwise().sum().transpose(),
-                           tol_ * mass_e.sum(), vtol_ * mass_e.sum());
+            k = selectPair(prev, pr.colwise().sum().transpose().eval(),
+                           pv.colwise().sum().transpose().eval(), tol_ * mass_e.sum(),
+                           vtol_ * mass_e.sum());
           }
           reach.col(b) += pr.col(k);
           value.col(b) += pv.col(k);
@@ -187,7 +188,7 @@ TaskPolicyPtr referencePbvi(const Momdp& m, const GoalSet& goal, int horizon, co
   const Backup backup(m, cache, points, options.reach_tolerance, options.value_tolerance);
   const std::vector<int> dist = goalDistance(m, goal.sometimesMask());
   const double idle_cost = options.secondary == SecondaryObjective::kTime ? options.time_cost : 0.0;
-  for (int h = 1; h <= horizon; ++h)
+  for (int h = 1; h <= horizon; ++h) {
     for (StateId s = 0; s < ns; ++s) {
       if (goal.always(s))
         policy->put(h, s, constantSet(ne, 1.0, m.idleAction()));
@@ -198,6 +199,8 @@ TaskPolicyPtr referencePbvi(const Momdp& m, const GoalSet& goal, int horizon, co
       else
         policy->put(h, s, backup.run(*policy, h, s));
     }
+    checkPolicyBudget(*policy, options.max_policy_bytes, h, horizon);
+  }
   return policy;
 }
 

@@ -149,5 +149,26 @@ TEST(PolicyLibrary, OneCacheForEveryKindOfGoal) {
     }
 }
 
+// A synthesis that outgrows SynthesisOptions::max_policy_bytes throws SynthesisBudgetExceeded
+// from policy(), in the step and from the worker alike (the worker must not take the process
+// down), and the library stays usable.
+TEST(PolicyLibrary, ASynthesisOverTheBudgetThrowsFromTheStepAndFromTheWorker) {
+  const Scenario sc = loadScenario(scenarioPath("uncertain_goals.yaml"));
+  const Momdp planning = buildGridMomdp(sc.world, sc.model);
+  SynthesisOptions o = synthesisOptions(sc.planner);
+  o.max_policy_bytes = 1;
+  const TaskSpec task = sc.tasks.front();
+  ASSERT_GT(task.horizon(), 0);
+  PolicyLibrary in_step(planning, sc.world, o);
+  EXPECT_THROW(in_step.policy(task), SynthesisBudgetExceeded);
+  PolicyLibrary worker(planning, sc.world, o);
+  worker.startWorker(1);
+  worker.prefetch(task);
+  EXPECT_THROW(worker.policy(task), SynthesisBudgetExceeded);
+  EXPECT_THROW(worker.policy(task), SynthesisBudgetExceeded) << "asked again: synthesized again";
+  EXPECT_EQ(worker.synthesized(), 0);
+  EXPECT_EQ(worker.stored(), 0);
+}
+
 }  // namespace
 }  // namespace dtpp

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <map>
+#include <memory>
 #include <random>
 
 #include "../../../src/core/model/alpha_vector_policy.hpp"
@@ -114,6 +116,73 @@ TEST(FactoredPbvi, BitIdenticalForAnyThreadCount) {
   const auto p1 = synthesizeMomdpPolicy(m, {goal}, c.horizon, prior, {}, one);
   const auto p3 = synthesizeMomdpPolicy(m, {goal}, c.horizon, prior, {}, many);
   expectSameBytes(*p1, *p3, m.numStates());
+}
+
+// The backup keeps its buffers per thread from one (h, s) to the next: what ran before (here a
+// larger model with more environments) must not change a byte of the next policy.
+TEST(FactoredPbvi, SameBytesWhateverRanBefore) {
+  const Case small = cases()[0], large = randomCase(12, 3, 9);
+  auto synthesize = [](const Case& c) {
+    const GridWorld w = test::gridFromRows(c.rows, c.prior);
+    const Momdp m = buildGridMomdp(w, GridModelParams{});
+    const Belief prior = productBelief(std::vector<double>(w.numUncertain(), c.prior));
+    return std::make_pair(synthesizeMomdpPolicy(m, {w.stateOf(c.goal)}, c.horizon, prior, {}, {}),
+                          m.numStates());
+  };
+  const auto first = synthesize(small);
+  synthesize(large);
+  const auto again = synthesize(small);
+  expectSameBytes(*first.first, *again.first, first.second);
+}
+
+// AlphaVectorPolicy::bytes() from the policy's structure: the (h, s) table plus every set that
+// sits at exactly one (h, s) (put); the constant sets shared by many entries are not counted.
+std::uint64_t countedBytes(const detail::AlphaVectorPolicy& p, int num_states) {
+  std::map<const detail::AlphaSet*, int> uses;
+  for (int h = 0; h <= p.horizon(); ++h)
+    for (StateId s = 0; s < num_states; ++s) ++uses[&p.at(h, s)];
+  std::uint64_t bytes = (p.horizon() + 1ull) * num_states * sizeof(std::shared_ptr<int>);
+  for (const auto& [set, n] : uses)
+    if (n == 1)
+      bytes += (set->reach.size() + set->value.size()) * sizeof(double) +
+               set->action.size() * sizeof(ActionId) + sizeof(detail::AlphaSet) + 64;
+  return bytes;
+}
+
+TEST(SynthesisBudget, StopsAtTheFirstStepOverTheBudget) {
+  const Case c = cases()[2];
+  const GridWorld w = test::gridFromRows(c.rows, c.prior);
+  const Momdp m = buildGridMomdp(w, GridModelParams{});
+  const Belief prior = productBelief(std::vector<double>(w.numUncertain(), c.prior));
+  for (PbviAlgorithm algorithm : {PbviAlgorithm::kFactored, PbviAlgorithm::kReference}) {
+    SynthesisOptions o;
+    o.algorithm = algorithm;
+    const auto full = synthesizeMomdpPolicy(m, {w.stateOf(c.goal)}, c.horizon, prior, {}, o);
+    const auto& policy = dynamic_cast<const detail::AlphaVectorPolicy&>(*full);
+    const std::uint64_t bytes = policy.bytes();
+    EXPECT_EQ(bytes, countedBytes(policy, m.numStates()));
+    o.max_policy_bytes = bytes;  // exactly enough
+    EXPECT_NO_THROW(synthesizeMomdpPolicy(m, {w.stateOf(c.goal)}, c.horizon, prior, {}, o));
+    o.max_policy_bytes = bytes - 1;  // over only once the last step is stored
+    try {
+      synthesizeMomdpPolicy(m, {w.stateOf(c.goal)}, c.horizon, prior, {}, o);
+      ADD_FAILURE() << "no SynthesisBudgetExceeded";
+    } catch (const SynthesisBudgetExceeded& e) {
+      EXPECT_EQ(e.bytes(), bytes);
+      EXPECT_NE(std::string(e.what()).find(std::to_string(c.horizon) + " of " +
+                                           std::to_string(c.horizon) + " steps"),
+                std::string::npos)
+          << e.what();
+    }
+    o.max_policy_bytes = bytes / 4;  // stops early, well before the last step
+    try {
+      synthesizeMomdpPolicy(m, {w.stateOf(c.goal)}, c.horizon, prior, {}, o);
+      ADD_FAILURE() << "no SynthesisBudgetExceeded";
+    } catch (const SynthesisBudgetExceeded& e) {
+      EXPECT_GT(e.bytes(), bytes / 4);
+      EXPECT_LT(e.bytes(), bytes);
+    }
+  }
 }
 
 }  // namespace
