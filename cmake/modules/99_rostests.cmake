@@ -45,6 +45,7 @@ set(team planner_node kinematic_simulator_node)
 set(py_msgs ${PROJECT_NAME}_generate_messages_py)  # scripts/*.py import the generated messages
 dtpp_rostest(ros/turtlebot_decentralized.test ${team} step_checker)
 dtpp_rostest(ros/three_robots_lossy.test ${team} step_checker)
+dtpp_rostest(ros/value_hosting_off.test ${team} step_checker)
 dtpp_rostest(ros/uncertain_goals_team.test ${team} step_checker)
 dtpp_rostest(ros/faults_kill.test ${team} fault_checker)
 dtpp_rostest(ros/faults_rejoin.test ${team} fault_checker)
