@@ -34,6 +34,16 @@ def team(path):
     return out
 
 
+def synthesis(path):
+    """scenario -> (user CPU s, wall s) of one dtpp_policy run (compare_old_new.sh synthesis)."""
+    out = {}
+    for line in open(path):
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) == 3:
+            out[cells[0]] = (float(cells[1]), float(cells[2]))
+    return out
+
+
 def table(kind, reader, label):
     rows = {}
     for side in ("old", "new"):
@@ -57,10 +67,12 @@ def table(kind, reader, label):
         per_round = [(a[ci] / b[ci], a[wi] / b[wi]) for a, b in zip(o, n) if b[ci] > 0 and b[wi] > 0]
         rc = statistics.median(r[0] for r in per_round) if per_round else float("nan")
         rw = statistics.median(r[1] for r in per_round) if per_round else float("nan")
-        name = "%d x %d" % case if isinstance(case, tuple) else "%d robots" % case
+        name = ("%d x %d" % case if isinstance(case, tuple) else
+                "%d robots" % case if isinstance(case, int) else case)
         print("| %s | %d/%d | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f, %.3f |"
               % (name, len(o), len(n), oc, nc, oc / nc, ow, nw, ow / nw, rc, rw))
 
 
 table("allocation", allocation, "agents x tasks (max-sum, ms)")
 table("team", team, "team (steady step, ms)")
+table("synthesis", synthesis, "one policy (dtpp_policy, s)")

@@ -821,6 +821,34 @@ std::vector<int> parseRobots(const std::string& text) {
 
 }  // namespace
 
+// The runs of one A/B comparison: 2 * rounds teams of the base setup, variant A (second =
+// false) and B alternately so that both see the same machine load; `vary` applies a variant,
+// `take` gets every team with its count of records that differ from the offline loop.
+// false after a team that failed (the error is printed).
+template <typename Vary, typename Take>
+bool alternate(const Models& m, const TeamSetup& base, int n, int rounds, Vary vary, Take take) {
+  for (int r = 0; r < 2 * rounds; ++r) {
+    TeamSetup setup = base;
+    vary(setup, r % 2 == 1);
+    const TeamResult team = runTeam(m, setup);
+    if (!team.error.empty()) {
+      std::fprintf(stderr, "bench_team: %d robots: %s\n", n, team.error.c_str());
+      return false;
+    }
+    take(setup, team, compareWithOffline(m, setup, team.records));
+  }
+  return true;
+}
+
+TeamSetup baseSetup(const std::string& url, TeamId team, int steps, std::uint64_t seed) {
+  TeamSetup setup;
+  setup.url = url;
+  setup.team = team;
+  setup.steps = steps;
+  setup.seed = seed;
+  return setup;
+}
+
 // --auth compare (issue 13): the same team without and with authentication, alternately, in one
 // run; steady step-time medians of each kind (all rounds pooled) and their ratio.
 int compareAuth(const std::map<int, std::unique_ptr<Models>>& models, const std::vector<int>& sizes,
@@ -834,22 +862,15 @@ int compareAuth(const std::map<int, std::unique_ptr<Models>>& models, const std:
     std::vector<double> off, on;
     std::int64_t dropped[2] = {0, 0};
     int diffs = 0;
-    for (int r = 0; r < 2 * rounds; ++r) {
-      TeamSetup setup;
-      setup.url = url;
-      setup.team = 300 + n;
-      setup.steps = steps;
-      setup.seed = seed;
-      setup.auth = r % 2 == 1;
-      const TeamResult team = runTeam(*models.at(n), setup);
-      if (!team.error.empty()) {
-        std::fprintf(stderr, "bench_team: %d robots: %s\n", n, team.error.c_str());
-        return 1;
-      }
-      diffs += compareWithOffline(*models.at(n), setup, team.records);
-      (setup.auth ? on : off).push_back(steadyStepMedian(team));
-      for (const auto& [id, w] : team.done) dropped[setup.auth ? 1 : 0] += w.dropped;
-    }
+    const bool ran = alternate(
+        *models.at(n), baseSetup(url, 300 + n, steps, seed), n, rounds,
+        [](TeamSetup& setup, bool second) { setup.auth = second; },
+        [&](const TeamSetup& setup, const TeamResult& team, int d) {
+          diffs += d;
+          (setup.auth ? on : off).push_back(steadyStepMedian(team));
+          for (const auto& [id, w] : team.done) dropped[setup.auth ? 1 : 0] += w.dropped;
+        });
+    if (!ran) return 1;
     const double m_off = summarize(off).median, m_on = summarize(on).median;
     std::printf("| %d | %.2f | %.2f | %.3f | %d | %lld / %lld |\n", n, 1e3 * m_off, 1e3 * m_on,
                 m_off > 0 ? m_on / m_off : 0.0, diffs, static_cast<long long>(dropped[0]),
@@ -876,31 +897,24 @@ int comparePrefetch(const std::map<int, std::unique_ptr<Models>>& models,
   for (const int n : sizes) {
     std::map<int, std::vector<double>> arrival, other, all;
     std::map<int, int> diffs;
-    for (int r = 0; r < 2 * rounds; ++r) {
-      TeamSetup setup;
-      setup.url = url;
-      setup.team = 400 + n;
-      setup.steps = steps;
-      setup.seed = seed;
-      setup.prefetch_steps = r % 2 == 1 ? lookahead : 0;
-      const TeamResult team = runTeam(*models.at(n), setup);
-      if (!team.error.empty()) {
-        std::fprintf(stderr, "bench_team: %d robots: %s\n", n, team.error.c_str());
-        return 1;
-      }
-      diffs[setup.prefetch_steps] += compareWithOffline(*models.at(n), setup, team.records);
-      std::map<Time, std::pair<double, bool>> by_step;  // slowest, new task
-      for (const Wire& w : team.records) {
-        auto& [slowest, fresh] = by_step[w.t];
-        slowest = std::max(slowest, w.step_seconds);
-        fresh = fresh || w.synthesized > 0;
-      }
-      for (const auto& [t, v] : by_step) {
-        if (t == 0) continue;  // start-up skew
-        (v.second ? arrival : other)[setup.prefetch_steps].push_back(v.first);
-        all[setup.prefetch_steps].push_back(v.first);
-      }
-    }
+    const bool ran = alternate(
+        *models.at(n), baseSetup(url, 400 + n, steps, seed), n, rounds,
+        [&](TeamSetup& setup, bool second) { setup.prefetch_steps = second ? lookahead : 0; },
+        [&](const TeamSetup& setup, const TeamResult& team, int d) {
+          diffs[setup.prefetch_steps] += d;
+          std::map<Time, std::pair<double, bool>> by_step;  // slowest, new task
+          for (const Wire& w : team.records) {
+            auto& [slowest, fresh] = by_step[w.t];
+            slowest = std::max(slowest, w.step_seconds);
+            fresh = fresh || w.synthesized > 0;
+          }
+          for (const auto& [t, v] : by_step) {
+            if (t == 0) continue;  // start-up skew
+            (v.second ? arrival : other)[setup.prefetch_steps].push_back(v.first);
+            all[setup.prefetch_steps].push_back(v.first);
+          }
+        });
+    if (!ran) return 1;
     for (const int l : {0, lookahead}) {
       const Summary a = summarize(arrival[l]), o = summarize(other[l]), x = summarize(all[l]);
       std::printf("| %d | %d | %zu | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %d |\n", n, l, a.n,
@@ -929,31 +943,24 @@ int compareHosting(const std::map<int, std::unique_ptr<Models>>& models,
     std::map<bool, std::vector<double>> cpu, wall;
     std::map<bool, double> policies, bytes, robot_steps, team_steps;
     std::map<bool, int> diffs;
-    for (int r = 0; r < 2 * rounds; ++r) {
-      TeamSetup setup;
-      setup.url = url;
-      setup.team = 500 + n;
-      setup.steps = steps;
-      setup.seed = seed;
-      setup.value_hosting = r % 2 == 0;
-      const bool on = setup.value_hosting;
-      const TeamResult team = runTeam(*models.at(n), setup);
-      if (!team.error.empty()) {
-        std::fprintf(stderr, "bench_team: %d robots: %s\n", n, team.error.c_str());
-        return 1;
-      }
-      diffs[on] += compareWithOffline(*models.at(n), setup, team.records);
-      std::set<Time> ts;
-      for (const Wire& w : team.records) {
-        if (w.t > 0) cpu[on].push_back(w.cpu_seconds);  // step 0: start-up
-        wall[on].push_back(w.step_seconds);
-        policies[on] += w.synthesized;
-        bytes[on] += static_cast<double>(w.all_bytes);
-        robot_steps[on] += 1;
-        ts.insert(w.t);
-      }
-      team_steps[on] += static_cast<double>(ts.size());
-    }
+    const bool ran = alternate(
+        *models.at(n), baseSetup(url, 500 + n, steps, seed), n, rounds,
+        [](TeamSetup& setup, bool second) { setup.value_hosting = !second; },
+        [&](const TeamSetup& setup, const TeamResult& team, int d) {
+          const bool on = setup.value_hosting;
+          diffs[on] += d;
+          std::set<Time> ts;
+          for (const Wire& w : team.records) {
+            if (w.t > 0) cpu[on].push_back(w.cpu_seconds);  // step 0: start-up
+            wall[on].push_back(w.step_seconds);
+            policies[on] += w.synthesized;
+            bytes[on] += static_cast<double>(w.all_bytes);
+            robot_steps[on] += 1;
+            ts.insert(w.t);
+          }
+          team_steps[on] += static_cast<double>(ts.size());
+        });
+    if (!ran) return 1;
     for (const bool on : {true, false}) {
       const Summary c = summarize(cpu[on]), w = summarize(wall[on]);
       double mean = 0;

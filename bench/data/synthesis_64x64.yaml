@@ -1,0 +1,14 @@
+name: synthesis_64x64
+description: >
+  One task on the shipped 64x64 random map (20 % obstacles, 4 uncertain cells), tf = 64, for timing one policy synthesis with dtpp_policy (bench/compare_old_new.sh synthesis).
+cell_size: 1
+map: {file: ../../scenarios/maps/random-64-64-20.map, format: movingai}
+uncertain:
+  - {cell: [0, 14], prior: 0.5, truth: free}
+  - {cell: [4, 48], prior: 0.5, truth: blocked}
+  - {cell: [29, 23], prior: 0.5, truth: free}
+  - {cell: [49, 25], prior: 0.5, truth: blocked}
+agents:
+  - {id: 1, start: [9, 8]}
+tasks:
+  - {id: 1, goal: [[40, 36]], t0: 0, tf: 64, reward: [0, 10]}
