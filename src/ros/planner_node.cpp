@@ -141,6 +141,11 @@ struct PlannerNode::Impl {
         models(scenario),
         library(models.planning, scenario.world, synthesisOptions(scenario.planner)) {
     if (params.prefetch_steps > 0) library.startWorker(params.prefetch_steps);
+    if (params.runtime.task_admission_delay > 0 && params.prefetch_steps == 0)
+      ROS_WARN(
+          "planner %d: ~task_admission_delay %d without ~prefetch_steps: external tasks wait "
+          "but are still synthesized in the step that admits them",
+          robot_id, params.runtime.task_admission_delay);
     claim = std::make_unique<RobotClaim>(nh, params.transport.team, robot_id);
     cfg = params.transport;
     handshake = loadSubscriberHandshake(nh, pn);

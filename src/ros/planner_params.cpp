@@ -91,6 +91,10 @@ void readRuntime(const ParamLoader& p, PlannerNodeParams& q) {
   read(p, "value_hosting", rt.value_hosting);
   readSeconds(p, "task_wait", rt.external_start_wait, 0.0, 3600.0);
   readSeconds(p, "task_settle", rt.task_settle, 0.0, 60.0);
+  read(p, "task_admission_delay", rt.task_admission_delay);
+  if (rt.task_admission_delay < 0 || rt.task_admission_delay > kMaxAdmissionDelay)
+    p.fail("task_admission_delay", std::to_string(rt.task_admission_delay),
+           "must be in [0, " + std::to_string(kMaxAdmissionDelay) + "] (steps)");
   read(p, "die_at_step", rt.die_at_step);
   // die_point names a point of the step die_at_step; without die_at_step nothing dies.
   const std::string die_point = p.get<std::string>("die_point", "start");

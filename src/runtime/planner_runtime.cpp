@@ -4,6 +4,8 @@
 #include "dtpp/runtime/planner_runtime.hpp"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 #include "dtpp/runtime/task_wire.hpp"
 #include "dtpp/runtime/value_hosting.hpp"
@@ -26,6 +28,15 @@ std::vector<AgentId> agentIds(const Scenario& s) {
   for (const AgentSpec& a : s.agents) out.push_back(a.id);
   return out;
 }
+
+// Checked before anything is built: the relay computes join steps with it.
+int admissionDelay(const RuntimeOptions& r) {
+  if (r.task_admission_delay < 0 || r.task_admission_delay > kMaxAdmissionDelay)
+    throw std::invalid_argument("RuntimeOptions::task_admission_delay " +
+                                std::to_string(r.task_admission_delay) + " is not in [0, " +
+                                std::to_string(kMaxAdmissionDelay) + "]");
+  return r.task_admission_delay;
+}
 }  // namespace
 
 PlannerRuntime::Impl::Impl(const Scenario& s, const Momdp& planning, const Momdp& execution,
@@ -42,7 +53,8 @@ PlannerRuntime::Impl::Impl(const Scenario& s, const Momdp& planning, const Momdp
       wire(tr, id),
       store(tr, wire, *clock, id, rt.resend_period, rt.heartbeat_period),
       membership(id, agents, store, rt.member_timeout, rt.startup_timeout),
-      relay(s, id, store, membership),
+      relay(s, id, store, membership, admissionDelay(rt),
+            [this](const TaskSpec& k, Time join_step) { prefetchAnnounced(k, join_step); }),
       admission(id, agents, store, rt.member_timeout),
       joiner(id, store, membership, {rt.join_period, rt.join_timeout, rt.current_cell}),
       state(s, execution, library, opt.seed, !rt.external_tasks),
@@ -51,8 +63,7 @@ PlannerRuntime::Impl::Impl(const Scenario& s, const Momdp& planning, const Momdp
   if (rt.value_hosting) {
     state.deferPolicies();
     // Prefetch only what we will host under the current view.
-    state.setPrefetchFilter(
-        [this](const TaskSpec& k) { return taskHost(k.id, membership.view()) == self; });
+    state.setPrefetchFilter([this](const TaskSpec& k) { return wouldHost(k); });
   }
   subscribe();
   store.setDuties([this] { republishPending(); }, [this] { heartbeat(); });
@@ -60,6 +71,17 @@ PlannerRuntime::Impl::Impl(const Scenario& s, const Momdp& planning, const Momdp
     store.setBeforePoll([this] {
       if (rt.stop_requested()) throw RuntimeStopped("stop requested");
     });
+}
+
+bool PlannerRuntime::Impl::wouldHost(const TaskSpec& k) const {
+  return !rt.value_hosting || taskHost(k.id, membership.view()) == self;
+}
+
+// An announced task that joins after the step in progress: its policy is synthesized on the
+// worker meanwhile, so that the step that admits it does not wait for it (a task joining now
+// is synthesized in the step, as without a worker). Decisions do not depend on it.
+void PlannerRuntime::Impl::prefetchAnnounced(const TaskSpec& k, Time join_step) {
+  if (join_step > cur && library.lookaheadSteps() > 0 && wouldHost(k)) library.prefetch(k);
 }
 
 void PlannerRuntime::Impl::subscribe() {

@@ -41,6 +41,9 @@ struct PlannerRuntime::Impl {
        AgentId id, TeamTransport& tr, RobotLink& link, ClosedLoopOptions opt, RuntimeOptions r);
 
   // planner_runtime.cpp
+  /// Value hosting: whether we host `k` under the current view (always without hosting).
+  bool wouldHost(const TaskSpec& k) const;
+  void prefetchAnnounced(const TaskSpec& k, Time join_step);
   void subscribe();
   void heartbeat();
   void republishPending();

@@ -1,12 +1,19 @@
 #include "dtpp/runtime/task_relay.hpp"
 
+#include <utility>
+
 #include "dtpp/runtime/task_wire.hpp"
 
 namespace dtpp {
 
 TaskRelay::TaskRelay(const Scenario& scenario, AgentId self, MessageStore& store,
-                     const Membership& membership)
-    : scenario_(scenario), self_(self), store_(store), membership_(membership) {}
+                     const Membership& membership, Time delay, OnAnnounced on_announced)
+    : scenario_(scenario),
+      self_(self),
+      store_(store),
+      membership_(membership),
+      delay_(delay),
+      on_announced_(std::move(on_announced)) {}
 
 void TaskRelay::offer(const TaskSpec& task) {
   std::lock_guard<std::mutex> lock(inbox_mutex_);
@@ -19,6 +26,7 @@ void TaskRelay::onAnnouncement(const Peer& from, const TaskAnnouncement& m) {
     if (checkTask(task, scenario_) || m.step >= task.tf) continue;
     tasks[task.id] = task;
     store_.wire().publish(TaskAck{m.step, from.id, task.id});
+    if (on_announced_) on_announced_(task, m.step);
   }
 }
 
@@ -56,6 +64,7 @@ void TaskRelay::announce(Time step, const std::vector<TaskSpec>& tasks) {
     a.msg.tasks.push_back(k);
     a.acks[k.id];
     announced_[{step, self_}][k.id] = k;
+    if (on_announced_) on_announced_(k, step);
   }
   store_.wire().publish(a.msg);
   mine_[step].push_back(std::move(a));
@@ -79,7 +88,7 @@ bool TaskRelay::announceOffered(Time t) {
   if (membership_.lowest() != self_) return false;
   std::map<Time, std::vector<TaskSpec>> by_step;
   for (const auto& [id, k] : offered_) {
-    const Time s = std::max(k.t0, t);
+    const Time s = std::max(k.t0, t + delay_);
     if (joined_.count(id) || s >= k.tf || pendingAnnouncement(id, t)) continue;
     by_step[s].push_back(k);
   }

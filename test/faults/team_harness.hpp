@@ -154,6 +154,17 @@ struct TeamResult {
   int commands_from_dead = 0;
   std::map<AgentId, TransportStats> stats;
   std::map<AgentId, int> synthesized;  // policies each robot's library synthesized (all lives)
+  /// PolicyLibrary::newPolicies() and fromWorker() of each robot (the worker's share).
+  std::map<AgentId, int> new_policies, from_worker;
+  /// Ids of the tasks in each robot's task set when it committed step t, by (t, robot).
+  std::map<std::pair<Time, AgentId>, std::set<TaskId>> task_sets;
+};
+
+/// What else a team run needs besides the faults.
+struct TeamExtras {
+  /// Offered to every robot once it has recorded step t (so the relay announces them at t + 1).
+  std::map<Time, std::vector<TaskSpec>> offer_after;
+  int prefetch_steps = 0;  ///< > 0: every library has a worker (PolicyLibrary::startWorker)
 };
 
 inline RuntimeOptions testRuntimeOptions() {
@@ -171,7 +182,8 @@ inline TeamResult runTeam(const Models& m, std::uint64_t seed, int steps, double
                           const std::map<AgentId, Fault>& faults,
                           RuntimeOptions base = testRuntimeOptions(),
                           const std::vector<TaskSpec>& offered = {},
-                          std::chrono::milliseconds step_time = std::chrono::milliseconds(0)) {
+                          std::chrono::milliseconds step_time = std::chrono::milliseconds(0),
+                          const TeamExtras& extras = {}) {
   auto bus = std::make_shared<MemoryBus>();
   TeamWorld world(m.scenario, seed, step_time);
   TeamResult out;
@@ -182,6 +194,7 @@ inline TeamResult runTeam(const Models& m, std::uint64_t seed, int steps, double
       auto fault_it = faults.find(id);
       const Fault fault = fault_it == faults.end() ? Fault{} : fault_it->second;
       PolicyLibrary library(m.planning, m.scenario.world, synthesisOptions(m.scenario.planner));
+      if (extras.prefetch_steps > 0) library.startWorker(extras.prefetch_steps);
       for (int incarnation = 0; incarnation < 2; ++incarnation) {
         try {
           TransportConfig cfg;
@@ -215,8 +228,14 @@ inline TeamResult runTeam(const Models& m, std::uint64_t seed, int steps, double
           for (const TaskSpec& k : offered) runtime.offerTask(k);
           try {
             runtime.run(steps, [&](const RuntimeStepRecord& r) {
+              std::set<TaskId> held;
+              for (const auto& entry : runtime.state().book().tasks()) held.insert(entry.first);
+              auto more = extras.offer_after.find(r.t);
+              if (more != extras.offer_after.end())
+                for (const TaskSpec& k : more->second) runtime.offerTask(k);
               std::lock_guard<std::mutex> lock(mutex);
               out.records[{r.t, r.robot}] = r;
+              out.task_sets[{r.t, r.robot}] = std::move(held);
             });
           } catch (const RuntimeDeath&) {
             world.kill(id);
@@ -230,6 +249,8 @@ inline TeamResult runTeam(const Models& m, std::uint64_t seed, int steps, double
           out.status[id] = runtime.status();
           out.stats[id] = transport.stats();
           out.synthesized[id] = library.synthesized();
+          out.new_policies[id] = library.newPolicies();
+          out.from_worker[id] = library.fromWorker();
           return;
         } catch (const std::exception& e) {
           world.kill(id);

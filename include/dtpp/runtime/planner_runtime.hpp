@@ -66,6 +66,10 @@ enum class StartMode {
   kAuto,   ///< join when a team is heard beyond step 0 within join_listen, else fresh
 };
 
+/// Bound of RuntimeOptions::task_admission_delay (steps): the longest task horizon accepted from
+/// outside (kMaxTaskHorizon); a longer delay would drop every task.
+constexpr int kMaxAdmissionDelay = 1000;
+
 struct RuntimeOptions {
   std::chrono::milliseconds resend_period{20};
   /// A member silent this long (own waiting time; heartbeats count) is considered gone.
@@ -87,6 +91,12 @@ struct RuntimeOptions {
   /// then task_settle more, so that tasks starting at 0 join at 0.
   std::chrono::milliseconds external_start_wait{10000};
   std::chrono::milliseconds task_settle{500};
+  /// External tasks: the relay announces an offered task for the join step max(t0, t + D), D =
+  /// this many steps (t: the step it announces in), so that a task's host can synthesize its
+  /// policy on its library's worker (PolicyLibrary::startWorker) before the task enters; 0: the
+  /// task enters at once and its host synthesizes it in that step. In [0, kMaxAdmissionDelay].
+  /// Only the relay's value counts: every member takes the join step from the announcement.
+  int task_admission_delay = 0;
   /// Joining: the robot's current cell (odometry); nullopt while unknown. Required to join.
   std::function<std::optional<Cell>()> current_cell;
   /// Called once per step when the step is committed, with the agreed member set.

@@ -1,9 +1,12 @@
 #pragma once
 // External tasks (docs/runtime.md, step 1): tasks offered from outside (ROS task topic) reach the
 // team through the relay, the lowest committed member. It announces them for the join step
-// max(t0, t) and holds its barrier of t until every member it waits for has acknowledged the
-// tasks of t; every member adds the tasks announced for t, in id order, after the evidence of t.
+// max(t0, t + D) (D: the admission delay) and holds its barrier of t until every member it waits
+// for has acknowledged the tasks of t; every member adds the tasks announced for t, in id order,
+// after the evidence of t. Every announcement it makes or accepts is passed to `on_announced`
+// (with its join step), so that a robot can prefetch a task that joins later.
 
+#include <functional>
 #include <map>
 #include <mutex>
 #include <set>
@@ -16,9 +19,14 @@ namespace dtpp {
 
 class TaskRelay {
  public:
-  /// `scenario` for checkTask; the store and membership must outlive the relay.
+  /// Called with every task this robot announces or accepts from an announcement, and the
+  /// task's join step.
+  using OnAnnounced = std::function<void(const TaskSpec&, Time join_step)>;
+
+  /// `scenario` for checkTask; the store and membership must outlive the relay. `delay`: the
+  /// admission delay D in steps (>= 0).
   TaskRelay(const Scenario& scenario, AgentId self, MessageStore& store,
-            const Membership& membership);
+            const Membership& membership, Time delay = 0, OnAnnounced on_announced = {});
 
   /// Any thread: a checked task from outside.
   void offer(const TaskSpec& task);
@@ -57,6 +65,8 @@ class TaskRelay {
   AgentId self_;
   MessageStore& store_;
   const Membership& membership_;
+  Time delay_;
+  OnAnnounced on_announced_;
   std::mutex inbox_mutex_;
   std::vector<TaskSpec> inbox_;
   std::map<TaskId, TaskSpec> offered_;  // not yet in the task set
