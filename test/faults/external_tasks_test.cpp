@@ -235,9 +235,11 @@ std::pair<std::vector<double>, std::vector<double>> stepTimes(const TeamResult& 
 TEST(ExternalTasks, DISABLED_MeasureTheStepTimeOfStepsInWhichATaskEnters) {
   Scenario s = loadScenario(DTPP_SOURCE_DIR "/scenarios/random_64x64_30_robots.yaml");
   s.agents.resize(4);
-  s.task_generator->tasks_alive = 4;
+  s.task_generator->tasks_alive = 3;
+  s.task_generator->horizon_min = 10;  // many tasks entering during the run
+  s.task_generator->horizon_max = 20;
   const Models m(s);
-  const int steps = 30, delay = 4, rounds = 4;
+  const int steps = 40, delay = 4, rounds = 4;
   const auto move_time = std::chrono::milliseconds(250);
   const auto tasks = offlineTasks(m, 3, steps);
   std::map<int, std::vector<double>> entering, other;
