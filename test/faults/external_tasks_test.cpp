@@ -266,27 +266,55 @@ TEST(ExternalTasks, DISABLED_MeasureTheStepTimeOfStepsInWhichATaskEnters) {
                 median(entering[d]), maxOf(entering[d]), median(other[d]), in_step[d]);
 }
 
-TEST(ExternalTasks, TheNextRelayTakesOverWhenTheRelayDies) {
-  const Models m(DTPP_SOURCE_DIR "/test/data/runtime/three_robots.yaml");
-  const int steps = 20;
-  const auto tasks = offlineTasks(m, 9, steps);
-  const TeamResult r =
-      runTeam(m, 9, steps, 0.1, {{1, {6, DeathPoint::kStepStart}}}, externalOptions(), tasks);
+// Robots 2 and 3 (robot 1 died) agree at every step and never collide.
+void expectSurvivorsAgree(const TeamResult& r, int steps) {
   EXPECT_TRUE(r.errors.empty()) << (r.errors.empty() ? "" : r.errors.front());
   EXPECT_EQ(r.view_disagreements, 0);
   EXPECT_EQ(countTrueCollisions(r.cells), 0);
-  // Robots 2 and 3 agree at every step; tasks starting after the death still join.
-  int late_tasks_seen = 0;
   for (Time t = 0; t <= steps; ++t) {
     const auto& a = r.records.at({t, 2});
     const auto& b = r.records.at({t, 3});
     EXPECT_EQ(a.task_digest, b.task_digest) << "t=" << t;
     EXPECT_EQ(a.state_digest, b.state_digest) << "t=" << t;
     EXPECT_TRUE(a.digests_agree && b.digests_agree) << "t=" << t;
-    late_tasks_seen += t > 8 && (a.commitment || b.commitment);
   }
-  EXPECT_GT(late_tasks_seen, 0);
   EXPECT_EQ(r.mismatches.at(2) + r.mismatches.at(3), 0);
+}
+
+TEST(ExternalTasks, TheNextRelayTakesOverWhenTheRelayDies) {
+  const Models m(DTPP_SOURCE_DIR "/test/data/runtime/three_robots.yaml");
+  const int steps = 20;
+  const auto tasks = offlineTasks(m, 9, steps);
+  const TeamResult r =
+      runTeam(m, 9, steps, 0.1, {{1, {6, DeathPoint::kStepStart}}}, externalOptions(), tasks);
+  expectSurvivorsAgree(r, steps);
+  // Tasks starting after the death still join.
+  int late_tasks_seen = 0;
+  for (Time t = 9; t <= steps; ++t)
+    late_tasks_seen += r.records.at({t, 2}).commitment || r.records.at({t, 3}).commitment;
+  EXPECT_GT(late_tasks_seen, 0);
+}
+
+TEST(ExternalTasks, TheNextRelayAdmitsDelayedTasksWhenTheRelayDies) {
+  const Models m(DTPP_SOURCE_DIR "/test/data/runtime/three_robots.yaml");
+  const int steps = 20;
+  const auto tasks = offlineTasks(m, 9, steps);
+  RuntimeOptions o = externalOptions();
+  o.task_admission_delay = 3;
+  o.external_start_wait = std::chrono::milliseconds(0);
+  const TeamResult r = runTeam(m, 9, steps, 0.1, {{1, {6, DeathPoint::kStepStart}}}, o,
+                               startingAtZero(tasks), {}, offeredJustInTime(tasks, 3));
+  expectSurvivorsAgree(r, steps);
+  // A task offered after the death (t0 > 6) joins at t0 + 3 on both survivors, from robot 2.
+  int late_joined = 0;
+  for (const TaskSpec& k : tasks) {
+    const Time s = k.t0 + 3;
+    if (k.t0 <= 6 || s >= k.tf || s > steps) continue;
+    EXPECT_TRUE(r.task_sets.at({s, 2}).count(k.id)) << "task " << k.id;
+    EXPECT_FALSE(r.task_sets.at({s - 1, 3}).count(k.id)) << "task " << k.id;
+    late_joined += r.task_sets.at({s, 3}).count(k.id);
+  }
+  EXPECT_GT(late_joined, 0);
 }
 
 }  // namespace

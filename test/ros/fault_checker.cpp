@@ -9,13 +9,15 @@
 //  - zero vertex and swap collisions happened in the true world;
 //  - ~dead (if >= 0) left the team, never moved again (unless ~rejoin) and its tasks went to the
 //    others; with ~rejoin it is a member again later;
-//  - ~exact: the records equal dtpp_run's on the same scenario and seed;
+//  - ~exact: the records equal dtpp_run's on the same scenario and seed (with ~admission_delay
+//    D > 0: on the scenario's tasks at their join steps max(t0, D), every task offered before
+//    step 0);
 //  - ~expect_fuzz: every planner counted dropped buffers on every channel;
 //  - ~expect_drops (e.g. "dropped_replayed"): every finishing planner counted, summed over its
 //    channels, at least one drop of each named counter (the attack was seen and refused).
 // Parameters: ~scenario, ~records (comma-separated files), ~seed (1), ~steps (10), ~timeout (s,
 // 150, times DTPP_TEST_TIME_SCALE), ~dead (-1), ~rejoin (false), ~exact (false),
-// ~expect_fuzz (false), ~expect_drops ("", comma-separated counter names).
+// ~admission_delay (0), ~expect_fuzz (false), ~expect_drops ("", comma-separated counter names).
 
 #include <dtpp/Observation.h>
 #include <gtest/gtest.h>
@@ -44,7 +46,7 @@ void onObservation(const dtpp::Observation::ConstPtr& m) {
 TEST(FaultChecker, TeamSurvivesAgreesAndNeverCollides) {
   ros::NodeHandle nh, pnh("~");
   std::string path, records;
-  int seed = 1, steps = 10, dead = -1;
+  int seed = 1, steps = 10, dead = -1, admission_delay = 0;
   double timeout = 150.0;
   bool rejoin = false, exact = false, expect_fuzz = false;
   std::string expect_drops;
@@ -56,6 +58,7 @@ TEST(FaultChecker, TeamSurvivesAgreesAndNeverCollides) {
   pnh.getParam("dead", dead);
   pnh.getParam("rejoin", rejoin);
   pnh.getParam("exact", exact);
+  pnh.getParam("admission_delay", admission_delay);
   pnh.getParam("expect_fuzz", expect_fuzz);
   pnh.getParam("expect_drops", expect_drops);
   const dtpp::Scenario sc = dtpp::loadScenario(path);
@@ -214,6 +217,7 @@ TEST(FaultChecker, TeamSurvivesAgreesAndNeverCollides) {
     // Agreement is asserted above on every planner's status, step by step.
     dtpp::test::OfflineCompareOptions compare;
     compare.check_digests = false;
+    compare.admission_delay = admission_delay;
     dtpp::test::expectOfflineDecisions(sc, static_cast<std::uint64_t>(seed), steps, recs, compare);
   }
 }

@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -74,9 +76,39 @@ double testTimeScale() {
   return end != text && *end == '\0' && v > 0.0 && v < 1e6 ? v : 1.0;
 }
 
-OfflineComparison expectOfflineDecisions(const Scenario& sc, std::uint64_t seed, int steps,
+namespace {
+
+// dtpp_run's tasks over `steps` steps (list and generator), each at its join step max(t0, delay)
+// under delayed admission when all were offered before step 0; the generator is replaced by them.
+Scenario atJoinSteps(const Scenario& sc, std::uint64_t seed, int steps, int delay) {
+  const ScenarioModels models(sc);
+  PolicyLibrary library(models.planning, sc.world, synthesisOptions(sc.planner));
+  ClosedLoopOptions opt;
+  opt.seed = seed;
+  opt.planner = plannerOptions(sc.planner);
+  ClosedLoop loop(sc, models.planning, models.execution, library, opt);
+  std::map<TaskId, TaskSpec> tasks;
+  loop.run(steps, [&](const TraceStep& r) {
+    for (const TraceTask& k : r.tasks) tasks.emplace(k.task.id, k.task);
+  });
+  Scenario out = sc;
+  out.tasks.clear();
+  out.task_generator.reset();
+  for (auto [id, k] : tasks) {
+    k.t0 = std::max(k.t0, static_cast<Time>(delay));
+    if (k.t0 < k.tf) out.tasks.push_back(k);
+  }
+  return out;
+}
+
+}  // namespace
+
+OfflineComparison expectOfflineDecisions(const Scenario& given, std::uint64_t seed, int steps,
                                          const RecordedDecisions& recorded,
                                          const OfflineCompareOptions& options) {
+  const Scenario sc = options.admission_delay > 0
+                          ? atJoinSteps(given, seed, steps, options.admission_delay)
+                          : given;
   const ScenarioModels models(sc);
   PolicyLibrary library(models.planning, sc.world, synthesisOptions(sc.planner));
   ClosedLoopOptions opt;

@@ -57,6 +57,10 @@ double testTimeScale();
 struct OfflineCompareOptions {
   /// Also expect digests_agree on every record.
   bool check_digests = true;
+  /// External tasks admitted with ~task_admission_delay D, every task offered before step 0:
+  /// compare with dtpp_run on the scenario's tasks (list and generator, as dtpp_run makes them)
+  /// at their join steps max(t0, D), without the generator; tasks with tf <= that are dropped.
+  int admission_delay = 0;
 };
 
 struct OfflineComparison {
