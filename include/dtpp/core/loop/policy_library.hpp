@@ -17,6 +17,8 @@
 // generator are known ahead, see SharedTeamState) and a worker thread synthesizes them while the
 // team steps. A task still enters at its t0; policy() then takes the worker's result, waiting for
 // it if the worker is late. Decisions never depend on L or on timing, only the step time does.
+// External tasks cannot be known ahead; the runtime prefetches them when the relay announces
+// them for a later join step (RuntimeOptions::task_admission_delay).
 // One cache for every kind of task: the key is the goal description (cells, candidates, objective).
 
 #include <condition_variable>
