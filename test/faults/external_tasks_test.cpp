@@ -243,7 +243,7 @@ TEST(ExternalTasks, DISABLED_MeasureTheStepTimeOfStepsInWhichATaskEnters) {
   const auto move_time = std::chrono::milliseconds(250);
   const auto tasks = offlineTasks(m, 3, steps);
   std::map<int, std::vector<double>> entering, other;
-  std::map<int, int> in_step;
+  std::map<int, int> in_step, new_policies;
   for (int round = 0; round < rounds; ++round) {
     const int d = round % 2 == 1 ? delay : 0;
     RuntimeOptions o = externalOptions();
@@ -257,13 +257,15 @@ TEST(ExternalTasks, DISABLED_MeasureTheStepTimeOfStepsInWhichATaskEnters) {
     entering[d].insert(entering[d].end(), e.begin(), e.end());
     other[d].insert(other[d].end(), n.begin(), n.end());
     in_step[d] += inStepSyntheses(r);
+    for (const auto& [id, count] : r.new_policies) new_policies[d] += count;
   }
   std::printf(
       "\n| D | steps with a task entering | median ms | max ms | other steps median ms | "
-      "policies synthesized in the step |\n|---|---|---|---|---|---|\n");
+      "new policies | of them synthesized in the step |\n|---|---|---|---|---|---|---|\n");
   for (int d : {0, delay})
-    std::printf("| %d | %zu | %.1f | %.1f | %.1f | %d |\n", d, entering[d].size(),
-                median(entering[d]), maxOf(entering[d]), median(other[d]), in_step[d]);
+    std::printf("| %d | %zu | %.1f | %.1f | %.1f | %d | %d |\n", d, entering[d].size(),
+                median(entering[d]), maxOf(entering[d]), median(other[d]), new_policies[d],
+                in_step[d]);
 }
 
 // Robots 2 and 3 (robot 1 died) agree at every step and never collide.
