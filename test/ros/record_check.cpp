@@ -78,17 +78,30 @@ double testTimeScale() {
 
 namespace {
 
-// dtpp_run's tasks over `steps` steps (list and generator), each at its join step max(t0, delay)
-// under delayed admission when all were offered before step 0; the generator is replaced by them.
-Scenario atJoinSteps(const Scenario& sc, std::uint64_t seed, int steps, int delay) {
-  const ScenarioModels models(sc);
-  PolicyLibrary library(models.planning, sc.world, synthesisOptions(sc.planner));
+ClosedLoopOptions offlineOptions(const Scenario& sc, std::uint64_t seed) {
   ClosedLoopOptions opt;
   opt.seed = seed;
   opt.planner = plannerOptions(sc.planner);
-  ClosedLoop loop(sc, models.planning, models.execution, library, opt);
+  return opt;
+}
+
+// dtpp_run's closed loop on `sc` (which must outlive it) with the team seed.
+struct OfflineLoop {
+  OfflineLoop(const Scenario& sc, std::uint64_t seed)
+      : models(sc),
+        library(models.planning, sc.world, synthesisOptions(sc.planner)),
+        loop(sc, models.planning, models.execution, library, offlineOptions(sc, seed)) {}
+  const ScenarioModels models;
+  PolicyLibrary library;
+  ClosedLoop loop;
+};
+
+// dtpp_run's tasks over `steps` steps (list and generator), each at its join step max(t0, delay)
+// under delayed admission when all were offered before step 0; the generator is replaced by them.
+Scenario atJoinSteps(const Scenario& sc, std::uint64_t seed, int steps, int delay) {
+  OfflineLoop offline(sc, seed);
   std::map<TaskId, TaskSpec> tasks;
-  loop.run(steps, [&](const TraceStep& r) {
+  offline.loop.run(steps, [&](const TraceStep& r) {
     for (const TraceTask& k : r.tasks) tasks.emplace(k.task.id, k.task);
   });
   Scenario out = sc;
@@ -109,14 +122,9 @@ OfflineComparison expectOfflineDecisions(const Scenario& given, std::uint64_t se
   const Scenario sc = options.admission_delay > 0
                           ? atJoinSteps(given, seed, steps, options.admission_delay)
                           : given;
-  const ScenarioModels models(sc);
-  PolicyLibrary library(models.planning, sc.world, synthesisOptions(sc.planner));
-  ClosedLoopOptions opt;
-  opt.seed = seed;
-  opt.planner = plannerOptions(sc.planner);
-  ClosedLoop loop(sc, models.planning, models.execution, library, opt);
+  OfflineLoop offline(sc, seed);
   OfflineComparison out;
-  out.episode = loop.run(steps, [&](const TraceStep& r) {
+  out.episode = offline.loop.run(steps, [&](const TraceStep& r) {
     for (const TraceRobot& robot : r.robots) {
       auto it = recorded.find({r.t, robot.id});
       if (it == recorded.end()) {
