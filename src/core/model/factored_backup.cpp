@@ -46,7 +46,7 @@ struct Scratch {
   std::vector<Term> terms;
   std::vector<ActionVectors> acts;
   std::vector<int> tuples, tuple;  // distinct choice tuples, flat, terms.size() apart
-  Eigen::MatrixXd weighted_reach, weighted_value, scores_reach, scores_value, diag_reach;
+  Eigen::MatrixXd weighted_reach, weighted_value, scores_reach, scores_value;
   Eigen::VectorXd weighted_mass, point_mass, mean_reach, mean_value;
   std::vector<Eigen::MatrixXd> reach_score, value_score;  // per action, nb x columns
   Eigen::MatrixXd columns_reach, columns_value;
@@ -181,12 +181,10 @@ class BackupRun {
   Scratch& sc_;
 };
 
-// The index of `tuple` (not empty) among the distinct tuples so far (flat, tuple.size() apart),
-// or -1.
-int findTuple(const std::vector<int>& tuples, const std::vector<int>& tuple) {
-  const size_t n = tuple.size();
-  for (size_t c = 0; c * n < tuples.size(); ++c)
-    if (std::equal(tuple.begin(), tuple.end(), tuples.begin() + c * n)) return static_cast<int>(c);
+// The index of `tuple` among the first `count` distinct tuples (flat, tuple.size() apart), or -1.
+int findTuple(const std::vector<int>& tuples, int count, const std::vector<int>& tuple) {
+  for (int c = 0; c < count; ++c)
+    if (std::equal(tuple.begin(), tuple.end(), tuples.begin() + c * tuple.size())) return c;
   return -1;
 }
 
@@ -198,17 +196,15 @@ void actionVectors(const BackupRun& run, const std::vector<Term>& terms,
   out.column_of.assign(nb, 0);
   bool uniform = true;
   for (const Term& t : terms) uniform = uniform && run.sel(t.selection).uniform;
-  if (uniform) nb = 1;      // every point has the tuple of point 0
-  bool empty_seen = false;  // no terms: one tuple (the empty one) for every point
+  if (uniform) nb = 1;  // every point has the tuple of point 0
   for (int b = 0; b < nb; ++b) {
     for (size_t t = 0; t < terms.size(); ++t)
       sc.tuple[t] = run.sel(terms[t].selection).choice[terms[t].group][b];
-    const int found = terms.empty() ? (empty_seen ? 0 : -1) : findTuple(sc.tuples, sc.tuple);
+    const int found = findTuple(sc.tuples, out.columns, sc.tuple);
     if (found >= 0) {
       out.column_of[b] = found;
       continue;
     }
-    empty_seen = true;
     Eigen::VectorXd& r = slot(out.reach, out.columns);
     Eigen::VectorXd& v = slot(out.value, out.columns);
     r.setZero(ne);
